@@ -1,0 +1,268 @@
+// The swing feasibility monitor of thesis Sec. 3.5.3 on the default golfer
+// and driver: the address pose is feasible, the Table 4.4 swing's known
+// range-of-motion excursions are flagged, a forced pose is caught
+// intersecting, a lowered golfer digs the clubhead into the ground.
+#include <gtest/gtest.h>
+
+#include <Simbody.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "core/input_error.h"
+#include "golfer/golfer.h"
+#include "shaft/shaft.h"
+
+namespace golfdrive::golfer {
+namespace {
+
+const shaft::RigidClub& club() {
+  static const shaft::RigidClub c{shaft::ClubDescription{}};
+  return c;
+}
+const AddressPose& address() {
+  static const AddressPose p = solveAddress(GolferParams{}, club(), AddressOptions{});
+  return p;
+}
+BallWindow windowOf(const AddressPose& p) {
+  BallWindow w;
+  w.p_GFaceAtAddress_m = p.face_centre_m;
+  w.ball_centre_height_m = p.ball_centre_m.y;
+  return w;
+}
+// The downswing starts with the first downswing generator (swing.cpp's rule).
+double downswingStart(const ActivationSchedule& s) {
+  return std::min({s.pelvis_bs_off_s, s.torso_bs_off_s, s.shoulder_ds_on_s});
+}
+
+void setQ(GolferSystem& g, Coord c, double v) {
+  // Universal joints carry two coordinates; their second has mobility 1.
+  const SimTK::MobilizedBody& b = g.coordinateBody(c);
+  int mobility = 0;
+  if (c == kLeadShoulderAddAbd || c == kTrailShoulderAddAbd || c == kTrailForearmProSup ||
+      c == kTrailWristFlexExt)
+    mobility = 1;
+  b.setOneQ(g.state(), mobility, v);
+}
+
+FeasibilityReport observeAddress(GolferSystem& g, std::vector<double>* clearances = nullptr) {
+  g.system().realize(g.state(), SimTK::Stage::Velocity);
+  FeasibilityMonitor m(g, windowOf(address()), downswingStart(ActivationSchedule{}));
+  m.observe(g, g.state());
+  if (clearances) *clearances = m.pairClearances_m();
+  return m.report();
+}
+
+TEST(FeasibilityAddress, TheSolvedAddressPoseIsFeasible) {
+  GolferSystem g(GolferParams{}, club(), address(), ActivationSchedule{}, SwingSettings{});
+  std::vector<double> clear;
+  const FeasibilityReport r = observeAddress(g, &clear);
+  EXPECT_TRUE(r.feasible());
+  EXPECT_EQ(r.joints_beyond_rom, 0);
+  EXPECT_EQ(r.segment_intersections, 0);
+  // At address the head hovers at the teed ball: the lowest outline point
+  // (the sole, half a face height below the face centre) is above ground.
+  EXPECT_EQ(r.max_ground_penetration_m, 0.0);
+  EXPECT_FALSE(r.ground_contact);
+  // Before the downswing no window distance is recorded.
+  EXPECT_EQ(r.min_window_distance_m, 1e9);
+  FeasibilityMonitor m(g, windowOf(address()), downswingStart(ActivationSchedule{}));
+  ASSERT_EQ(clear.size(), m.pairNames().size());
+  for (size_t i = 0; i < clear.size(); ++i) {
+    std::printf("  %-32s %7.3f m\n", m.pairNames()[i].c_str(), clear[i]);
+    EXPECT_GT(clear[i], 0.0) << m.pairNames()[i];
+  }
+}
+
+TEST(FeasibilityAddress, GroundAllowanceIsFivePercentOfHeight) {
+  GolferSystem g(GolferParams{}, club(), address(), ActivationSchedule{}, SwingSettings{});
+  const FeasibilityReport r = observeAddress(g);
+  EXPECT_DOUBLE_EQ(r.ground_allowance_m, 0.05 * Anthropometry{}.height_m);
+}
+
+// Lowering the pelvis lowers golfer and club rigidly by the same amount, so
+// the head's deepest point sinks exactly by the lowering (round-off).
+TEST(FeasibilityGround, LoweringThePelvisDigsTheHeadInByTheLowering) {
+  const double H = Anthropometry{}.height_m;
+  const auto penetration = [&](double drop_fraction) {
+    AddressPose p = address();
+    p.pelvis_height_fraction -= drop_fraction;
+    GolferSystem g(GolferParams{}, club(), p, ActivationSchedule{}, SwingSettings{});
+    return observeAddress(g);
+  };
+  const FeasibilityReport a = penetration(0.06), b = penetration(0.10);
+  EXPECT_GT(a.max_ground_penetration_m, 0.0);
+  EXPECT_NEAR(b.max_ground_penetration_m - a.max_ground_penetration_m, 0.04 * H, 1e-9);
+  // The address head's sole is about 45 mm above ground (ball centre 72 mm
+  // up less half the 56 mm face): a 6 % H (104 mm) drop is within the
+  // 5 % H allowance after that, a 10 % H (174 mm) drop is not.
+  EXPECT_NEAR(a.max_ground_penetration_m, 0.06 * H - 0.045, 0.01);
+  EXPECT_FALSE(a.ground_contact);
+  EXPECT_TRUE(b.ground_contact);
+  EXPECT_FALSE(b.feasible());
+}
+
+// The lead arm raised forward and swung across the chest (flexion 52 deg,
+// horizontal adduction 69 deg, both inside their ranges): the forearm
+// passes through the chest (30 mm of overlap).
+TEST(FeasibilityIntersection, ALeadForearmThroughTheChestIsCaughtAndTimed) {
+  GolferSystem g(GolferParams{}, club(), address(), ActivationSchedule{}, SwingSettings{});
+  FeasibilityMonitor m(g, windowOf(address()), 10.0);
+  const std::array<double, kNumCoords> q0 = g.q();
+  const auto pose = [&](double t, bool forced) {
+    g.state().setTime(t);
+    setQ(g, kLeadShoulderFlexExt, forced ? -0.9 : q0[kLeadShoulderFlexExt]);
+    setQ(g, kLeadShoulderAddAbd, forced ? -1.2 : q0[kLeadShoulderAddAbd]);
+    g.system().realize(g.state(), SimTK::Stage::Velocity);
+    m.observe(g, g.state());
+  };
+  pose(0.00, false);
+  pose(0.01, true);
+  pose(0.02, true);
+  pose(0.03, false);
+  const FeasibilityReport& r = m.report();
+  const auto& names = r.intersecting_pairs;
+  const auto it = std::find(names.begin(), names.end(), "lead_forearm/torso");
+  ASSERT_NE(it, names.end());
+  // Trapezoid over the steps: 0-0.01 half, 0.01-0.02 whole, 0.02-0.03 half.
+  EXPECT_NEAR(r.intersecting_pair_time_s[size_t(it - names.begin())], 0.02, 1e-12);
+  EXPECT_GE(r.segment_intersections, 1);
+  EXPECT_GT(r.intersection_time_s, 0.0);
+  EXPECT_GT(r.max_intersection_depth_m, 0.0);
+  EXPECT_FALSE(r.feasible());
+  // The forced shoulder angles are within the joint ranges: only the
+  // intersection makes the pose infeasible.
+  EXPECT_EQ(r.joints_beyond_rom, 0);
+}
+
+struct SwingRun {
+  SwingResult result;
+  FeasibilityReport backswing, whole;
+};
+
+const SwingRun& table44Swing() {
+  static const SwingRun run = [] {
+    SwingRun out;
+    const ActivationSchedule s;
+    SwingSettings settings;
+    settings.sample_interval_s = -1;
+    std::unique_ptr<FeasibilityMonitor> back, all;
+    // The top of the backswing of this run (docs/golfer.md: 0.74 s).
+    const double top_s = 0.74;
+    out.result = simulateSwing(GolferParams{}, club(), address(), s, settings,
+                               [&](const GolferSystem& g, const SimTK::State& st) {
+                                 if (!all) {
+                                   all = std::make_unique<FeasibilityMonitor>(g, windowOf(address()),
+                                                                              downswingStart(s));
+                                   back = std::make_unique<FeasibilityMonitor>(
+                                       g, windowOf(address()), downswingStart(s));
+                                 }
+                                 all->observe(g, st);
+                                 if (st.getTime() <= top_s) back->observe(g, st);
+                                 return false;
+                               });
+    out.whole = all->report();
+    out.backswing = back->report();
+    return out;
+  }();
+  return run;
+}
+
+TEST(FeasibilitySwing, Table44ReportIsFiniteAndFlagsTheKnownExcursions) {
+  const SwingRun& run = table44Swing();
+  const FeasibilityReport& r = run.whole;
+  for (int c = 0; c < kNumCoords; ++c) {
+    std::printf("  %-26s excess %.3f at %.3f s\n", jointTable()[c].name, r.rom_excess[c],
+                r.rom_excess_time_s[c]);
+    EXPECT_TRUE(std::isfinite(r.rom_excess[c]));
+    EXPECT_GE(r.rom_excess[c], 0.0);
+  }
+  for (size_t i = 0; i < r.intersecting_pairs.size(); ++i)
+    std::printf("  intersect %-28s %.4f s\n", r.intersecting_pairs[i].c_str(),
+                r.intersecting_pair_time_s[i]);
+  std::printf("  ground %.4f m (allow %.4f), window %.4f m at %.3f s, steps %d\n",
+              r.max_ground_penetration_m, r.ground_allowance_m, r.min_window_distance_m,
+              r.min_window_distance_time_s, r.steps_observed);
+  // Every integrator step that advanced time (the swing loop skips the
+  // steps that land on a phase end).
+  EXPECT_GT(r.steps_observed, 0.8 * run.result.steps);
+  EXPECT_LE(r.steps_observed, run.result.steps);
+  // docs/golfer.md: the lead wrist reaches +1.0 rad of radial deviation
+  // (limit +20 deg = 0.35 rad) and the torso 1.98 rad (limit 60 deg).
+  const auto rom = rangeOfMotion();
+  EXPECT_NEAR(r.rom_excess[kLeadWristUlnRad], 1.0 - rom[kLeadWristUlnRad].second, 0.1);
+  EXPECT_NEAR(r.rom_excess[kTorsoRotation], 1.98 - rom[kTorsoRotation].second, 0.1);
+  EXPECT_GE(r.joints_beyond_rom, 2);
+  EXPECT_FALSE(r.feasible());
+  // Each pair's contact lasts a positive time within the swing.
+  ASSERT_EQ(r.intersecting_pair_time_s.size(), r.intersecting_pairs.size());
+  double sum = 0.0;
+  for (double t : r.intersecting_pair_time_s) {
+    EXPECT_GT(t, 0.0);
+    EXPECT_LE(t, SwingSettings{}.duration_s);
+    sum += t;
+  }
+  EXPECT_NEAR(r.intersection_time_s, sum, 1e-12);
+  // The face crosses the ball plane 0.5 m inside its address position: the
+  // hands then pass where the golfer's hips are.
+  const auto& n = r.intersecting_pairs;
+  EXPECT_TRUE(std::find(n.begin(), n.end(), "lead_hand/pelvis") != n.end() ||
+              std::find(n.begin(), n.end(), "trail_hand/pelvis") != n.end());
+  EXPECT_TRUE(std::isfinite(r.max_ground_penetration_m));
+}
+
+TEST(FeasibilitySwing, Table44BackswingHasNoIntersections) {
+  const FeasibilityReport& r = table44Swing().backswing;
+  for (const auto& p : r.intersecting_pairs) ADD_FAILURE() << p;
+  EXPECT_EQ(r.segment_intersections, 0);
+  EXPECT_EQ(r.intersection_time_s, 0.0);
+}
+
+// The face centre crosses the ball's X plane (the window's back edge)
+// 102 mm above and 498 mm inside its address position (docs/golfer.md), so
+// the closest approach can be no farther than that crossing's distance from
+// the window: height 102 mm, and 498 - 150 mm beyond the window's side.
+TEST(FeasibilitySwing, WindowDistanceIsAtMostTheBallPlaneCrossingsDistance) {
+  const SwingRun& run = table44Swing();
+  ASSERT_TRUE(run.result.crossing.found);
+  const double dy = run.result.crossing.dy_m;
+  const double dz = std::max(std::abs(run.result.crossing.dz_m) - 0.15, 0.0);
+  const double at_crossing = std::hypot(dy, dz);
+  const FeasibilityReport& r = run.whole;
+  EXPECT_GT(r.min_window_distance_m, 0.0);
+  // The step chord deviates from the arc by at most a few mm (steps of ~5 ms at ~30 m/s).
+  EXPECT_LE(r.min_window_distance_m, at_crossing + 0.005);
+  EXPECT_GE(r.min_window_distance_time_s, downswingStart(ActivationSchedule{}));
+}
+
+TEST(FeasibilityMonitor, ResetStartsAFreshSwing) {
+  GolferSystem g(GolferParams{}, club(), address(), ActivationSchedule{}, SwingSettings{});
+  FeasibilityMonitor m(g, windowOf(address()), 0.0);
+  g.system().realize(g.state(), SimTK::Stage::Velocity);
+  m.observe(g, g.state());
+  // At address the face centre sits at the window's back edge, at the ball
+  // centre's height (the address solve's target, met to its tolerance).
+  EXPECT_LT(m.report().min_window_distance_m, 0.005);
+  m.reset(windowOf(address()), 5.0);
+  EXPECT_EQ(m.report().steps_observed, 0);
+  EXPECT_EQ(m.report().min_window_distance_m, 1e9);
+  EXPECT_DOUBLE_EQ(m.report().ground_allowance_m, 0.05 * Anthropometry{}.height_m);
+  EXPECT_TRUE(m.report().feasible());
+}
+
+TEST(FeasibilityMonitor, RejectsBadOptions) {
+  GolferSystem g(GolferParams{}, club(), address(), ActivationSchedule{}, SwingSettings{});
+  FeasibilityOptions o;
+  o.segment_radius_scale = 0.0;
+  EXPECT_THROW(FeasibilityMonitor(g, windowOf(address()), 0.8, o), InputError);
+  BallWindow w = windowOf(address());
+  w.forward_m = -0.1;
+  EXPECT_THROW(FeasibilityMonitor(g, w, 0.8), InputError);
+  w.forward_m = std::nan("");
+  EXPECT_THROW(FeasibilityMonitor(g, w, 0.8), InputError);
+}
+
+}  // namespace
+}  // namespace golfdrive::golfer
