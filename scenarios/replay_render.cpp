@@ -134,15 +134,18 @@ void drawMesh(const SimTK::PolygonalMesh& mesh) {
   }
 }
 
-// Draws one decoration already placed in its body's frame.
+// Draws one decoration already placed in its body's frame; with no matter
+// subsystem every decoration is taken as placed in Ground.
 class GlPainter : public SimTK::DecorativeGeometryImplementation {
 public:
-  GlPainter(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state)
+  GlPainter(const SimTK::SimbodyMatterSubsystem* matter, const SimTK::State* state)
       : m_matter(matter), m_state(state) {}
 
   void draw(const SimTK::DecorativeGeometry& g) {
-    const SimTK::MobilizedBodyIndex body(g.getBodyId());
-    const Transform X_GB = m_matter.getMobilizedBody(body).getBodyTransform(m_state);
+    if (g.getRepresentation() == SimTK::DecorativeGeometry::Hide) return;
+    const Transform X_GB =
+        m_matter ? m_matter->getMobilizedBody(SimTK::MobilizedBodyIndex(g.getBodyId())).getBodyTransform(*m_state)
+                 : Transform();
     glPushMatrix();
     loadTransform(X_GB * g.getTransform());
     SimTK::Vec3 s = g.getScaleFactors();
@@ -241,8 +244,8 @@ private:
     f();
     glEnable(GL_LIGHTING);
   }
-  const SimTK::SimbodyMatterSubsystem& m_matter;
-  const SimTK::State& m_state;
+  const SimTK::SimbodyMatterSubsystem* m_matter;
+  const SimTK::State* m_state;
 };
 
 void lookAt(const Camera& c) {
@@ -277,9 +280,7 @@ FrameRenderer::~FrameRenderer() {
   if (m_impl->context) OSMesaDestroyContext(m_impl->context);
 }
 
-RgbImage FrameRenderer::render(const SimTK::MultibodySystem& system, const SimTK::State& state,
-                               const Camera& camera,
-                               const std::vector<SimTK::DecorativeGeometry>& extra_InG) const {
+void FrameRenderer::begin(const Camera& camera) const {
   Impl& im = *m_impl;
   if (!OSMesaMakeCurrent(im.context, im.buffer.data(), GL_UNSIGNED_BYTE, im.width, im.height))
     throw std::runtime_error("OSMesa: cannot make the context current");
@@ -311,22 +312,39 @@ RgbImage FrameRenderer::render(const SimTK::MultibodySystem& system, const SimTK
   const GLfloat light_dir[] = {0.3f, 1.0f, 0.6f, 0.0f};  // set in eye space after the view
   lookAt(camera);
   glLightfv(GL_LIGHT0, GL_POSITION, light_dir);
+}
 
+RgbImage FrameRenderer::finish() const {
+  Impl& im = *m_impl;
+  glFinish();
+  RgbImage image{im.width, im.height, std::vector<std::uint8_t>(size_t(im.width) * im.height * 3)};
+  for (size_t i = 0, n = size_t(im.width) * im.height; i < n; ++i)
+    for (int c = 0; c < 3; ++c) image.rgb[3 * i + c] = im.buffer[4 * i + c];
+  return image;
+}
+
+RgbImage FrameRenderer::render(const SimTK::MultibodySystem& system, const SimTK::State& state,
+                               const Camera& camera,
+                               const std::vector<SimTK::DecorativeGeometry>& extra_InG) const {
+  begin(camera);
   SimTK::Array_<SimTK::DecorativeGeometry> geometry;
   // Body geometry is generated at Topology; stages past Position would need
   // a state realized further than a replay frame is.
   const int last = std::min<int>(state.getSystemStage(), SimTK::Stage::Position);
   for (int stage = SimTK::Stage::Topology; stage <= last; ++stage)
     system.calcDecorativeGeometryAndAppend(state, SimTK::Stage(stage), geometry);
-  GlPainter painter(system.getMatterSubsystem(), state);
+  GlPainter painter(&system.getMatterSubsystem(), &state);
   for (const auto& g : geometry) painter.draw(g);
   for (const auto& g : extra_InG) painter.draw(g);
-  glFinish();
+  return finish();
+}
 
-  RgbImage image{im.width, im.height, std::vector<std::uint8_t>(size_t(im.width) * im.height * 3)};
-  for (size_t i = 0, n = size_t(im.width) * im.height; i < n; ++i)
-    for (int c = 0; c < 3; ++c) image.rgb[3 * i + c] = im.buffer[4 * i + c];
-  return image;
+RgbImage FrameRenderer::render(const std::vector<SimTK::DecorativeGeometry>& geometry_InG,
+                               const Camera& camera) const {
+  begin(camera);
+  GlPainter painter(nullptr, nullptr);
+  for (const auto& g : geometry_InG) painter.draw(g);
+  return finish();
 }
 
 }  // namespace golfdrive::scenarios

@@ -1,0 +1,41 @@
+#pragma once
+/// @file
+/// The drive's plots (PNG), for a club fitter or a biomechanist: joint
+/// angles through the swing (trunk, lead arm, trail arm; deg), the pelvis
+/// shift (mm), clubhead speed (mph) with impact marked, shaft deflections
+/// (mm, deg) and the ball's flight from the side and from above (yd, from
+/// the tee).
+///
+/// Use from a run, after the swing and the flight:
+///
+///     const DrivePlotFiles p = writeDrivePlots(dir + "/plots", swing.columns, swing.rows,
+///                                              flight.trajectory, t_impact_s);
+///
+/// Swing columns are those of golfer::SwingResult: `time_s`, `<joint>_rad`,
+/// `pelvis_x_m`, `clubhead_speed_mph`, and, from a flexible shaft,
+/// `shaft_lead_mm`, `shaft_toe_down_mm`, `shaft_twist_deg`. A plot whose
+/// columns are all absent (or a flight plot with no trajectory) is skipped
+/// and listed in `skipped` with the reason.
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "ballflight/ballflight.h"
+
+namespace golfdrive::scenarios {
+
+struct DrivePlotFiles {
+  std::vector<std::string> written;  ///< PNG paths
+  std::vector<std::string> skipped;  ///< "<file>: <why>"
+};
+
+/// Writes the plots into `out_dir` (created). Throws InputError when a row
+/// has not one value per column, or a file cannot be written.
+/// `impact_time_s` NaN: no impact marker.
+DrivePlotFiles writeDrivePlots(const std::string& out_dir, const std::vector<std::string>& swing_columns,
+                               const std::vector<std::vector<double>>& swing_rows,
+                               const std::vector<ballflight::TrajectorySample>& flight_trajectory,
+                               double impact_time_s = std::numeric_limits<double>::quiet_NaN());
+
+}  // namespace golfdrive::scenarios

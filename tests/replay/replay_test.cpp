@@ -1,0 +1,322 @@
+// Replays of a real golfer swing: what is recorded (every segment and the
+// club, where the physics puts them), the file's round trip and its error
+// reports, the rate policy, and the frames drawn from it (not blank, both
+// cameras, the club seen moving where it moved).
+#include <gtest/gtest.h>
+
+#include <Simbody.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "core/input_error.h"
+#include "golfer/golfer.h"
+#include "scenarios/replay.h"
+#include "scenarios/replay_render.h"
+#include "shaft/shaft.h"
+#include "tests/replay/png_read.h"
+
+namespace golfdrive::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("golfdrive_replay_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+// The first 0.4 s of the Table 4.4 backswing with the rigid driver, every
+// integrator step recorded with a ball and a tee; the club's mass centre
+// in Ground kept per frame time.
+struct RecordedSwing {
+  Replay replay;
+  std::map<double, SimTK::Vec3> club_com_at;
+  int bodies_with_mass = 0;
+  SimTK::Vec3 ball_centre;
+};
+
+const RecordedSwing& swing() {
+  static const RecordedSwing rec = [] {
+    RecordedSwing out;
+    const auto club = shaft::makeClubModel("rigid", {});
+    const golfer::GolferParams params;
+    const golfer::AddressPose pose = golfer::solveAddress(params, *club, golfer::AddressOptions{});
+    EXPECT_TRUE(pose.converged) << pose.status;
+    golfer::SwingSettings settings;
+    settings.duration_s = 0.4;
+    settings.sample_interval_s = -1;  // no CSV rows: frames come from the observer
+    const Vec3 b = pose.ball_centre_m;
+    out.ball_centre = SimTK::Vec3(b.x, b.y, b.z);
+    const double r = golfer::AddressOptions{}.ball_radius_m;
+    const std::vector<SimTK::DecorativeGeometry> extras = {
+        SimTK::DecorativeSphere(r).setTransform(SimTK::Transform(out.ball_centre)).setColor(SimTK::White),
+        SimTK::DecorativeCylinder(0.004, 0.5 * (b.y - r))
+            .setTransform(SimTK::Transform(SimTK::Vec3(b.x, 0.5 * (b.y - r), b.z)))
+            .setColor(SimTK::Orange)};
+    ReplayRecorder recorder(ReplayRate{240, 2000, 0.02});
+    golfer::simulateSwing(params, *club, pose, golfer::ActivationSchedule{}, settings,
+                          [&](const golfer::GolferSystem& g, const SimTK::State& s) {
+                            recorder.addFrame(g.system(), s, extras);
+                            const SimTK::MobilizedBody& head = g.club().head;
+                            out.club_com_at[s.getTime()] = head.findMassCenterLocationInGround(s);
+                            if (out.bodies_with_mass == 0) {
+                              const auto& matter = g.system().getMatterSubsystem();
+                              for (SimTK::MobilizedBodyIndex i(1); i < matter.getNumBodies(); ++i)
+                                out.bodies_with_mass += matter.getMobilizedBody(i).getBodyMass(s) > 0;
+                            }
+                            return false;
+                          });
+    out.replay = recorder.replay();
+    return out;
+  }();
+  return rec;
+}
+
+std::vector<const ReplayShape*> ellipsoids(const ReplayFrame& f) {
+  std::vector<const ReplayShape*> out;
+  for (const auto& s : f.shapes)
+    if (s.kind == ReplayShape::Kind::Ellipsoid) out.push_back(&s);
+  return out;
+}
+
+SimTK::Vec3 origin(const ReplayShape& s) { return {s.X_GS[9], s.X_GS[10], s.X_GS[11]}; }
+
+TEST(Replay, RecordsEverySegmentAndTheClubWhereTheyAre) {
+  const RecordedSwing& r = swing();
+  // 0.4 s at 240 Hz: about 96 frames, fewer if the integrator's steps are
+  // longer than 1/240 s (the first step of each 1/240 s bin is kept).
+  ASSERT_GE(r.replay.frames.size(), 20u);
+  ASSERT_LE(r.replay.frames.size(), 0.4 * 240 + 2);
+  for (const ReplayFrame& f : r.replay.frames) {
+    // The golfer and club carry no decoration of their own yet: each body
+    // with mass appears as its inertia ellipsoid (8 segments, the head on
+    // the torso, and the club).
+    ASSERT_EQ(int(ellipsoids(f).size()), r.bodies_with_mass) << f.time_s;
+    EXPECT_GE(r.bodies_with_mass, 9);
+  }
+  // The club's ellipsoid is centred on the club's mass centre (float storage: 1e-6 m).
+  for (const ReplayFrame& f : {r.replay.frames.front(), r.replay.frames.back()}) {
+    const SimTK::Vec3 com = r.club_com_at.at(f.time_s);
+    double nearest = SimTK::Infinity;
+    for (const ReplayShape* e : ellipsoids(f)) nearest = std::min(nearest, (origin(*e) - com).norm());
+    EXPECT_LT(nearest, 1e-5) << f.time_s;
+  }
+  // The backswing lifts the club: its mass centre rises by more than 0.3 m in 0.4 s.
+  const double rise = r.club_com_at.rbegin()->second[1] - r.club_com_at.begin()->second[1];
+  EXPECT_GT(rise, 0.3);
+  // The ball and tee (extra Ground geometry) are in every frame, unmoved.
+  for (const ReplayFrame& f : r.replay.frames) {
+    int balls = 0;
+    for (const auto& s : f.shapes)
+      if (s.kind == ReplayShape::Kind::Sphere && (origin(s) - r.ball_centre).norm() < 1e-6) ++balls;
+    EXPECT_EQ(balls, 1);
+  }
+}
+
+TEST(Replay, InertiaEllipsoidHasTheBodysMassAndInertia) {
+  // A solid ellipsoid body (semi-axes 0.3, 0.1, 0.05 m, 2 kg, turned and
+  // offset): the recorded ellipsoid must be that ellipsoid.
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter(system);
+  matter.setShowDefaultGeometry(false);
+  const double m = 2, a = 0.3, b = 0.1, c = 0.05;
+  const SimTK::Inertia I(m / 5 * (b * b + c * c), m / 5 * (a * a + c * c), m / 5 * (a * a + b * b));
+  const SimTK::Rotation R_BE(0.7, SimTK::UnitVec3(1, 2, 3));
+  const SimTK::Vec3 p_BE(0.1, -0.2, 0.3);
+  SimTK::Body::Rigid body(SimTK::MassProperties(m, p_BE, I.reexpress(~R_BE).shiftFromMassCenter(-p_BE, m)));
+  SimTK::MobilizedBody::Free free(matter.updGround(), body);
+  system.realizeTopology();
+  SimTK::State s = system.getDefaultState();
+  free.setQToFitTransform(s, SimTK::Transform(SimTK::Rotation(-0.4, SimTK::YAxis), SimTK::Vec3(1, 2, 3)));
+  system.realize(s, SimTK::Stage::Position);
+  ReplayRecorder rec;
+  rec.addFrame(system, s, {});
+  const auto shapes = rec.replay().frames.at(0).shapes;
+  ASSERT_EQ(shapes.size(), 1u);
+  const ReplayShape& e = shapes[0];
+  // Radii in any order: a, b, c to float precision (Jacobi to 1e-15 relative).
+  std::vector<double> radii{e.size[0], e.size[1], e.size[2]};
+  std::sort(radii.begin(), radii.end());
+  EXPECT_NEAR(radii[0], c, 1e-6);
+  EXPECT_NEAR(radii[1], b, 1e-6);
+  EXPECT_NEAR(radii[2], a, 1e-6);
+  const SimTK::Vec3 p_G = free.getBodyTransform(s) * p_BE;
+  EXPECT_LT((origin(e) - p_G).norm(), 1e-6);
+  // The longest axis (body E x) is the column of R_GS belonging to radius a.
+  const int longest = int(std::max_element(e.size.begin(), e.size.begin() + 3) - e.size.begin());
+  const SimTK::Vec3 axis(e.X_GS[longest], e.X_GS[3 + longest], e.X_GS[6 + longest]);
+  const SimTK::Vec3 expected = (free.getBodyRotation(s) * R_BE).x();
+  EXPECT_NEAR(std::abs(SimTK::dot(axis, expected)), 1.0, 1e-6);
+}
+
+TEST(Replay, FileRoundTripIsExact) {
+  Replay r = swing().replay;
+  r.event_time_s = 0.25;
+  // A mesh and a text shape too, so every optional record is written.
+  ReplayShape mesh;
+  mesh.kind = ReplayShape::Kind::Mesh;
+  mesh.mesh_vertices_m = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  mesh.mesh_faces = {3, 0, 1, 2};
+  ReplayShape text;
+  text.kind = ReplayShape::Kind::Text;
+  text.text = "impact";
+  r.frames.front().shapes.push_back(mesh);
+  r.frames.front().shapes.push_back(text);
+  const std::string path = scratch("roundtrip") + "/replay.gdr";
+  writeReplay(path, r);
+  const Replay back = readReplay(path);
+  EXPECT_EQ(back.event_time_s, 0.25);
+  ASSERT_EQ(back.frames.size(), r.frames.size());
+  for (size_t i = 0; i < r.frames.size(); ++i) {
+    EXPECT_EQ(back.frames[i].time_s, r.frames[i].time_s);
+    ASSERT_EQ(back.frames[i].shapes.size(), r.frames[i].shapes.size());
+    for (size_t k = 0; k < r.frames[i].shapes.size(); ++k)
+      EXPECT_TRUE(back.frames[i].shapes[k] == r.frames[i].shapes[k]) << "frame " << i << " shape " << k;
+  }
+  // Compact: an ellipsoid's raw record is 82 bytes (10 of kind, drawing,
+  // colour, width; 12 + 3 + 3 floats of pose, scale, radii); compressed,
+  // the file must be smaller than the raw records alone.
+  size_t shapes = 0;
+  for (const auto& f : r.frames) shapes += f.shapes.size();
+  EXPECT_LT(fs::file_size(path), 82 * shapes);
+  std::printf("replay file: %zu frames, %zu shapes, %zu bytes\n", r.frames.size(), shapes,
+              size_t(fs::file_size(path)));
+}
+
+std::string errorOf(const std::string& path) {
+  try {
+    readReplay(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Replay, BadFilesAreInputErrorsNamingFileAndRecord) {
+  const std::string dir = scratch("bad");
+  const std::string good = dir + "/replay.gdr";
+  writeReplay(good, swing().replay);
+  std::string bytes;
+  {
+    std::ifstream in(good, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto writeBytes = [&](const std::string& name, const std::string& b) {
+    std::ofstream(dir + "/" + name, std::ios::binary) << b;
+    return dir + "/" + name;
+  };
+  // Truncated: the reader names the frame where the data ran out.
+  const std::string cut = writeBytes("cut.gdr", bytes.substr(0, bytes.size() / 2));
+  std::string e = errorOf(cut);
+  EXPECT_NE(e.find(cut), std::string::npos) << e;
+  EXPECT_NE(e.find("frame"), std::string::npos) << e;
+  // A flipped byte inside the compressed data: deflate or the CRC catches it.
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] = char(flipped[bytes.size() / 2] ^ 0x5a);
+  e = errorOf(writeBytes("flipped.gdr", flipped));
+  EXPECT_NE(e.find("flipped.gdr"), std::string::npos) << e;
+  // Not a replay at all, and a missing file.
+  e = errorOf(writeBytes("text.gdr", "time_s,x\n0,1\n"));
+  EXPECT_NE(e.find("not a golfdrive replay"), std::string::npos) << e;
+  e = errorOf(dir + "/missing.gdr");
+  EXPECT_NE(e.find("missing.gdr"), std::string::npos) << e;
+  EXPECT_THROW(writeReplay("/no/such/dir/replay.gdr", swing().replay), InputError);
+}
+
+TEST(Replay, RateIs240HzAndFinerNearImpact) {
+  // Samples every 2 ms for 0.5 s (the drive's CSV rate), impact at 0.3 s.
+  Replay all;
+  for (int i = 0; i <= 250; ++i) all.frames.push_back({0.002 * i, {}});
+  all.event_time_s = 0.3;
+  const Replay kept = decimate(all, ReplayRate{240, 2000, 0.02});
+  int near = 0, far = 0;
+  for (size_t i = 1; i < kept.frames.size(); ++i) {
+    const double t = kept.frames[i].time_s, dt = t - kept.frames[i - 1].time_s;
+    if (std::abs(t - 0.3) <= 0.02 - 1e-9 && std::abs(kept.frames[i - 1].time_s - 0.3) <= 0.02) {
+      EXPECT_NEAR(dt, 0.002, 1e-12);  // every 2 ms sample kept within the window
+      ++near;
+    } else if (std::abs(t - 0.3) > 0.03 && i + 1 < kept.frames.size()) {
+      // First sample of each 1/240 s bin: 4 or 6 ms apart.
+      EXPECT_GE(dt, 0.004 - 1e-12);
+      EXPECT_LE(dt, 0.006 + 1e-12);
+      ++far;
+    }
+  }
+  EXPECT_GE(near, 19);
+  // 0.46 s outside the window at 240 Hz: about 110 frames.
+  EXPECT_NEAR(double(kept.frames.size() - 21), 0.46 * 240, 4);
+  EXPECT_EQ(kept.frames.back().time_s, 0.5);  // the last instant is kept
+  EXPECT_THROW(ReplayRecorder(ReplayRate{0, 2000, 0.02}), InputError);
+  EXPECT_THROW(ReplayRecorder(ReplayRate{240, 100, 0.02}), InputError);
+}
+
+// Pixel of a Ground point seen by `cam` in a W x H image (row 0 at the top).
+std::pair<int, int> project(const Camera& cam, const SimTK::Vec3& p, int w, int h) {
+  const SimTK::Vec3 eye(cam.eye_m.x, cam.eye_m.y, cam.eye_m.z), target(cam.target_m.x, cam.target_m.y, cam.target_m.z);
+  const SimTK::Vec3 f = (target - eye).normalize();
+  const SimTK::Vec3 s = SimTK::cross(f, SimTK::Vec3(cam.up.x, cam.up.y, cam.up.z)).normalize();
+  const SimTK::Vec3 u = SimTK::cross(s, f);
+  const SimTK::Vec3 d = p - eye;
+  const double t = std::tan(0.5 * cam.vertical_fov_deg * SimTK::Pi / 180);
+  const double x = SimTK::dot(d, s) / (SimTK::dot(d, f) * t * w / h), y = SimTK::dot(d, u) / (SimTK::dot(d, f) * t);
+  return {int(std::lround((x + 1) / 2 * w - 0.5)), int(std::lround((1 - y) / 2 * h - 0.5))};
+}
+
+// Pixels of the 5x5 patch at (col, row) that differ between two images.
+int patchDifference(const RgbImage& a, const RgbImage& b, std::pair<int, int> at) {
+  int n = 0;
+  for (int r = at.second - 2; r <= at.second + 2; ++r)
+    for (int c = at.first - 2; c <= at.first + 2; ++c) {
+      const size_t i = 3 * (size_t(r) * a.width + c);
+      n += a.rgb[i] != b.rgb[i] || a.rgb[i + 1] != b.rgb[i + 1] || a.rgb[i + 2] != b.rgb[i + 2];
+    }
+  return n;
+}
+
+TEST(ReplayFrames, BothCamerasShowTheClubMoving) {
+  const RecordedSwing& r = swing();
+  const std::string dir = scratch("frames") + "/frames";
+  ReplayFrameOptions o;
+  o.width_px = 200, o.height_px = 150;
+  o.every = int(r.replay.frames.size()) - 1;  // the first and the last frame
+  o.video = false;
+  const ReplayFrameFiles files = renderReplayFrames(r.replay, dir, o);
+  ASSERT_EQ(files.frames.size(), 2u);
+  const SimTK::Vec3 com_first = r.club_com_at.at(r.replay.frames.front().time_s);
+  const SimTK::Vec3 com_last = r.club_com_at.at(r.replay.frames[size_t(o.every)].time_s);
+  for (int v = 0; v < 2; ++v) {
+    ASSERT_EQ(files.frames[v].size(), 2u);
+    const std::string name = viewName(o.views[v]);
+    EXPECT_EQ(fs::path(files.frames[v][0]).filename().string(), name + "_0001.png");
+    const RgbImage a = readPngForTest(files.frames[v][0]), b = readPngForTest(files.frames[v][1]);
+    ASSERT_EQ(a.width, 200);
+    // Not blank: a uniform image has zero variance; sky, grass, golfer
+    // and club give thousands (8-bit luminance squared).
+    EXPECT_GT(luminanceVariance(a), 100.0) << name;
+    EXPECT_GT(luminanceVariance(b), 100.0) << name;
+    // The club is drawn where the swing put it: the patch at the club's
+    // mass centre changes when the club leaves it and when it arrives.
+    const Camera cam = frameReplay(r.replay, o.views[v], 200.0 / 150.0);
+    const auto p_first = project(cam, com_first, 200, 150), p_last = project(cam, com_last, 200, 150);
+    for (auto p : {p_first, p_last}) {
+      ASSERT_GE(p.first, 2) << name;
+      ASSERT_LT(p.first, 198) << name;
+      ASSERT_GE(p.second, 2) << name;
+      ASSERT_LT(p.second, 148) << name;
+    }
+    EXPECT_GE(patchDifference(a, b, p_first), 10) << name;
+    EXPECT_GE(patchDifference(a, b, p_last), 10) << name;
+  }
+  EXPECT_FALSE(files.video_note.empty());
+  EXPECT_GT(files.render_ms_per_frame, 0);
+  EXPECT_THROW(renderReplayFrames(r.replay, dir, ReplayFrameOptions{8, 8}), InputError);
+}
+
+}  // namespace
+}  // namespace golfdrive::scenarios
