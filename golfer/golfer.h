@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/vec3.h"
+#include "impact/impact.h"
 
 namespace SimTK {
 class MultibodySystem;
@@ -265,22 +266,52 @@ struct SwingResult {
 class GolferSystem;
 
 /// Called after every integrator step with the golfer and the step's state
-/// (realized to Velocity); returning true ends the swing there, e.g. at the
-/// first clubhead-ball contact.
+/// (realized to Velocity); returning true ends the swing there.
 using StepObserver = std::function<bool(const GolferSystem&, const SimTK::State&)>;
+/// Called at every output sample (SwingSettings::sample_interval_s) with
+/// the interpolated state (realized to Velocity), after its CSV row.
+using SampleObserver = std::function<void(const GolferSystem&, const SimTK::State&)>;
+
+/// An event Simbody localises in time (a TriggeredEventHandler): each sign
+/// change of `witness` (evaluated at Position stage; it may read positions
+/// only) in `direction` is localised to within `localisation_window_s`,
+/// and, when it happens at or after `earliest_s`, `on_event` sees the state
+/// at the end of the localisation window (realized to Velocity). The
+/// handler may change velocities (an impact impulse): the integrator then
+/// restarts from the changed state. Returning true ends the swing there.
+struct SwingEvent {
+  enum class Direction { Falling, Rising, Both };
+  std::string name;
+  std::function<double(const GolferSystem&, const SimTK::State&)> witness;
+  Direction direction = Direction::Falling;
+  double earliest_s = 0.0;
+  double localisation_window_s = 1e-6;
+  std::function<bool(const GolferSystem&, SimTK::State&)> on_event;
+};
 
 /// Builds the system from address, integrates `settings.duration_s` (or
-/// until `observer` says stop; SwingResult::stopped_at_s then records when).
+/// until `observer` or an event says stop; SwingResult::stopped_at_s then
+/// records when).
 SwingResult simulateSwing(const GolferParams& g, const shaft::ClubModel& club,
                           const AddressPose& pose, const ActivationSchedule& schedule,
-                          const SwingSettings& settings, const StepObserver& observer = {});
+                          const SwingSettings& settings, const StepObserver& observer = {},
+                          const std::vector<SwingEvent>& events = {});
+
+/// Swings an already built system from its address state under its current
+/// schedule (see GolferSystem::setSchedule). The system is left ready for
+/// the next swing, so one thread can run many swings on one system.
+SwingResult simulateSwing(GolferSystem& golfer, const StepObserver& observer = {},
+                          const SampleObserver& on_sample = {});
 
 /// The Simbody system of one golfer with a club, for callers that need the
 /// bodies (the impact event) or single evaluations (tests). One per thread.
 class GolferSystem {
 public:
+  /// `club` must outlive the system. `events` are added to the system
+  /// before its topology is realized (they cannot change afterwards).
   GolferSystem(const GolferParams& g, const shaft::ClubModel& club, const AddressPose& pose,
-               const ActivationSchedule& schedule, const SwingSettings& settings);
+               const ActivationSchedule& schedule, const SwingSettings& settings,
+               const std::vector<SwingEvent>& events = {});
   ~GolferSystem();
   GolferSystem(const GolferSystem&) = delete;
   GolferSystem& operator=(const GolferSystem&) = delete;
@@ -297,6 +328,26 @@ public:
   std::array<double, kNumCoords> q() const;
   /// Trail-hand weld separation, m (0 with the loop open).
   double loopError() const;
+
+  /// Replaces the activation schedule for the next swing (address unchanged).
+  void setSchedule(const ActivationSchedule& schedule);
+  const ActivationSchedule& schedule() const;
+  const GolferParams& params() const;
+  const AddressPose& pose() const;
+  const SwingSettings& settings() const;
+  const shaft::ClubModel& clubModel() const;
+
+  // Club kinematics in Ground of a state realized to Position (Velocity
+  // for velocities): the clubhead frame H's origin (the face centre) and
+  // the head's rigid-body state as the impact module takes it, for a
+  // clubhead whose CG sits at p_HCg_InH (impact::Clubhead::p_HCg_InH).
+  Vec3 faceCentre(const SimTK::State& s) const;
+  Vec3 faceVelocity(const SimTK::State& s) const;
+  impact::HeadState headState(const SimTK::State& s, const Vec3& p_HCg_InH) const;
+  /// R_GH alone, from a state realized to Position (event witnesses).
+  impact::Rotation headRotation(const SimTK::State& s) const;
+  /// Kinetic plus potential energy, J (state realized to Velocity).
+  double mechanicalEnergy(const SimTK::State& s) const;
 
   struct Impl;
   Impl& impl() { return *m_impl; }

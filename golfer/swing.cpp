@@ -139,6 +139,21 @@ double nextSwitch(const std::vector<double>& switches, double t, double t_end) {
   return t_end;
 }
 
+// The integrator has localised one or more events: let the system call
+// their handlers (events.cpp) on the advanced state, then restart the
+// integrator from whatever they changed. True: a handler ended the swing.
+bool handleTriggeredEvents(GolferSystem::Impl& g, SimTK::Integrator& integ) {
+  SimTK::HandleEventsOptions options(integ.getAccuracyInUse());
+  SimTK::HandleEventsResults results;
+  g.system.handleEvents(integ.updAdvancedState(), SimTK::Event::Cause::Triggered,
+                        integ.getTriggeredEvents(), options, results);
+  if (results.getExitStatus() == SimTK::HandleEventsResults::Failed)
+    throw std::runtime_error("swing event handling failed: " + results.getMessage());
+  const bool terminate = results.getExitStatus() == SimTK::HandleEventsResults::ShouldTerminate;
+  integ.reinitialize(results.getLowestModifiedStage(), terminate);
+  return terminate;
+}
+
 }  // namespace
 
 std::vector<std::string> integratorNames() {
@@ -154,9 +169,8 @@ double SwingResult::powerBalanceError() const {
   return scale > 0 ? std::abs(lhs - rhs) / scale : 0.0;
 }
 
-SwingResult simulateSwing(const GolferParams& gp, const shaft::ClubModel& club,
-                          const AddressPose& pose, const ActivationSchedule& schedule,
-                          const SwingSettings& settings, const StepObserver& observer) {
+namespace {
+void checkSettings(const SwingSettings& settings) {
   const auto it = integrators().find(settings.integrator);
   if (it == integrators().end())
     throw InputError("integrator '" + settings.integrator + "' is unknown");
@@ -167,11 +181,34 @@ SwingResult simulateSwing(const GolferParams& gp, const shaft::ClubModel& club,
     throw InputError("loop-closure tolerance must be in [1e-14, 1e-2] m");
   if (!(settings.duration_s > 0 && settings.duration_s <= 10))
     throw InputError("swing duration must be in (0, 10] s");
+}
 
+}  // namespace
+
+SwingResult simulateSwing(const GolferParams& gp, const shaft::ClubModel& club,
+                          const AddressPose& pose, const ActivationSchedule& schedule,
+                          const SwingSettings& settings, const StepObserver& observer,
+                          const std::vector<SwingEvent>& events) {
+  checkSettings(settings);
   const auto wall0 = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
-  GolferSystem golfer(gp, club, pose, schedule, settings);
+  GolferSystem golfer(gp, club, pose, schedule, settings, events);
+  SwingResult r = simulateSwing(golfer, observer);
+  // Count the system's construction in the run's cost.
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  r.cpu_s = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  return r;
+}
+
+SwingResult simulateSwing(GolferSystem& golfer, const StepObserver& observer,
+                          const SampleObserver& on_sample) {
   GolferSystem::Impl& g = golfer.impl();
+  const SwingSettings& settings = g.settings;
+  const ActivationSchedule& schedule = g.schedule;
+  checkSettings(settings);
+  const auto it = integrators().find(settings.integrator);
+  const auto wall0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
   SwingResult r;
   const bool sampling = settings.sample_interval_s >= 0;
   if (sampling) r.columns = columnNames();
@@ -192,12 +229,17 @@ SwingResult simulateSwing(const GolferParams& gp, const shaft::ClubModel& club,
                    g.slider().getOneQ(st, 0));
   };
   observe(s);
-  if (sampling) r.rows.push_back(row(g, s));
+  const auto sample = [&](const SimTK::State& st) {
+    r.rows.push_back(row(g, st));
+    if (on_sample) on_sample(golfer, st);
+  };
+  if (sampling) sample(s);
 
   const std::vector<double> switches = switchTimes(g.gens, schedule);
   const double t_end = settings.duration_s;
   const double t_unlock = schedule.pelvis_mfg_on_s;
   double next_sample = settings.sample_interval_s > 0 ? settings.sample_interval_s : t_end;
+  bool stopped_by_event = false;
   for (int phase = 0; phase < 2; ++phase) {
     const double phase_end = phase == 0 ? std::min(t_unlock, t_end) : t_end;
     if (s.getTime() >= phase_end) continue;
@@ -221,8 +263,20 @@ SwingResult simulateSwing(const GolferParams& gp, const shaft::ClubModel& club,
       const auto status = integ->stepTo(target, limit);
       const SimTK::State& st = integ->getState();
       if (status == SimTK::Integrator::ReachedReportTime) {
-        if (sampling) r.rows.push_back(row(g, st));
+        if (sampling) sample(st);
         next_sample += settings.sample_interval_s;
+        continue;
+      }
+      if (status == SimTK::Integrator::ReachedEventTrigger) {
+        if (handleTriggeredEvents(g, *integ)) {
+          // The handlers saw the advanced state (the end of the window).
+          const SimTK::State& at_event = integ->getAdvancedState();
+          r.stopped_at_s = at_event.getTime();
+          stopped_by_event = true;
+          observe(at_event);
+          if (sampling) sample(at_event);
+          break;
+        }
         continue;
       }
       if (status == SimTK::Integrator::StartOfContinuousInterval) continue;
@@ -230,10 +284,10 @@ SwingResult simulateSwing(const GolferParams& gp, const shaft::ClubModel& club,
       observe(st);
       if (observer && observer(golfer, st)) {
         r.stopped_at_s = st.getTime();
-        if (sampling) r.rows.push_back(row(g, st));
+        if (sampling) sample(st);
         break;
       }
-      if (sampling && settings.sample_interval_s == 0) r.rows.push_back(row(g, st));
+      if (sampling && settings.sample_interval_s == 0) sample(st);
       if (!std::isfinite(st.getY().normRMS()))
         throw std::runtime_error("swing integration produced a non-finite state at t = " +
                                  std::to_string(st.getTime()));
@@ -242,15 +296,14 @@ SwingResult simulateSwing(const GolferParams& gp, const shaft::ClubModel& club,
     r.realizations += integ->getNumRealizations();
     r.projections += integ->getNumProjections();
     r.rejected_steps += integ->getNumErrorTestFailures() + integ->getNumConvergenceTestFailures();
-    s = integ->getState();
+    s = stopped_by_event ? integ->getAdvancedState() : integ->getState();
     if (r.stopped_at_s >= 0) break;
   }
   g.system.realize(s, SimTK::Stage::Acceleration);
   r.energy_end_J = g.system.calcEnergy(s);
   r.active_work_J = g.activeWork(s);
   r.passive_work_J = g.passiveWork(s);
-  if (sampling && (r.rows.empty() || r.rows.back()[0] < s.getTime() - 1e-12))
-    r.rows.push_back(row(g, s));
+  if (sampling && (r.rows.empty() || r.rows.back()[0] < s.getTime() - 1e-12)) sample(s);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   r.cpu_s = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
   return r;

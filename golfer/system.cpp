@@ -51,7 +51,8 @@ private:
   GolferSystem::Impl& m_g;
 };
 
-void build(GolferSystem::Impl& g, const shaft::ClubModel& club, const AddressPose& pose) {
+void build(GolferSystem& golfer, GolferSystem::Impl& g, const shaft::ClubModel& club,
+           const AddressPose& pose) {
   Adjustments adj;
   adj.pelvis_height_fraction = pose.pelvis_height_fraction;
   adj.lead_shoulder_offset = toSimTK(pose.lead_shoulder_offset_m);
@@ -85,6 +86,7 @@ void build(GolferSystem::Impl& g, const shaft::ClubModel& club, const AddressPos
   if (g.settings.gravity)
     SimTK::Force::UniformGravity(g.forces, g.matter, Vec3(0, -9.81, 0));
   SimTK::Force::Custom(g.forces, new MuscleForce(g));
+  addEventHandlers(golfer, g);
 
   g.system.realizeTopology();
   g.state = g.system.getDefaultState();
@@ -145,13 +147,16 @@ Vec3 GolferSystem::Impl::gripVelocity(const SimTK::State& s) const {
 
 GolferSystem::GolferSystem(const GolferParams& g, const shaft::ClubModel& club,
                            const AddressPose& pose, const ActivationSchedule& schedule,
-                           const SwingSettings& settings)
+                           const SwingSettings& settings, const std::vector<SwingEvent>& events)
     : m_impl(std::make_unique<Impl>()) {
   validateGolfer(g);
   m_impl->params = g;
   m_impl->schedule = schedule;
   m_impl->settings = settings;
-  build(*m_impl, club, pose);
+  m_impl->pose = pose;
+  m_impl->club_model = &club;
+  m_impl->events = events;
+  build(*this, *m_impl, club, pose);
 }
 GolferSystem::~GolferSystem() = default;
 
@@ -163,6 +168,52 @@ const SimTK::MobilizedBody& GolferSystem::coordinateBody(Coord c) const {
 }
 std::array<double, kNumCoords> GolferSystem::q() const { return m_impl->q(m_impl->state); }
 double GolferSystem::loopError() const { return m_impl->loopError(m_impl->state); }
+
+void GolferSystem::setSchedule(const ActivationSchedule& schedule) {
+  m_impl->schedule = schedule;
+  m_impl->gens = generators(m_impl->params.muscles, schedule);
+}
+const ActivationSchedule& GolferSystem::schedule() const { return m_impl->schedule; }
+const GolferParams& GolferSystem::params() const { return m_impl->params; }
+const AddressPose& GolferSystem::pose() const { return m_impl->pose; }
+const SwingSettings& GolferSystem::settings() const { return m_impl->settings; }
+const shaft::ClubModel& GolferSystem::clubModel() const { return *m_impl->club_model; }
+
+::golfdrive::Vec3 GolferSystem::faceCentre(const SimTK::State& s) const {
+  const Vec3 p = m_impl->faceCentre(s);
+  return {p[0], p[1], p[2]};
+}
+::golfdrive::Vec3 GolferSystem::faceVelocity(const SimTK::State& s) const {
+  const Vec3 v = m_impl->faceVelocity(s);
+  return {v[0], v[1], v[2]};
+}
+
+impact::Rotation GolferSystem::headRotation(const SimTK::State& s) const {
+  const shaft::ClubBodies& c = m_impl->club;
+  const SimTK::Rotation R_GH = c.head.getBodyRotation(s) * c.X_HeadBody_H.R();
+  impact::Rotation R;
+  R.x = {R_GH.x()[0], R_GH.x()[1], R_GH.x()[2]};
+  R.y = {R_GH.y()[0], R_GH.y()[1], R_GH.y()[2]};
+  R.z = {R_GH.z()[0], R_GH.z()[1], R_GH.z()[2]};
+  return R;
+}
+
+impact::HeadState GolferSystem::headState(const SimTK::State& s,
+                                          const ::golfdrive::Vec3& p_HCg_InH) const {
+  const shaft::ClubBodies& c = m_impl->club;
+  const auto plain = [](const Vec3& v) { return ::golfdrive::Vec3{v[0], v[1], v[2]}; };
+  impact::HeadState h;
+  h.R_GH = headRotation(s);
+  const Vec3 p_BCg = c.X_HeadBody_H * toSimTK(p_HCg_InH);  // station on the head body
+  h.p_GCg = plain(c.head.findStationLocationInGround(s, p_BCg));
+  h.v_GCg_InG = plain(c.head.findStationVelocityInGround(s, p_BCg));
+  h.w_GH_InG = plain(c.head.getBodyAngularVelocity(s));
+  return h;
+}
+
+double GolferSystem::mechanicalEnergy(const SimTK::State& s) const {
+  return m_impl->system.calcKineticEnergy(s) + m_impl->system.calcPotentialEnergy(s);
+}
 
 std::array<double, kNumCoords> GolferSystem::accelerations(double t,
                                                            const std::array<double, kNumCoords>& q,

@@ -35,6 +35,9 @@ struct GolferSystem::Impl {
   /// the force reads and writes them directly, the hot path of a swing.
   std::array<int, kNumCoords> q_index{}, u_index{};
   SimTK::State state;
+  AddressPose pose;
+  const shaft::ClubModel* club_model = nullptr;
+  std::vector<SwingEvent> events;  ///< as added to the system, in order
 
   std::array<double, kNumCoords> q(const SimTK::State& s) const;
   std::array<double, kNumCoords> u(const SimTK::State& s) const;
@@ -48,5 +51,8 @@ struct GolferSystem::Impl {
   SimTK::Vec3 gripVelocity(const SimTK::State& s) const;
   const SimTK::MobilizedBody& slider() const { return bodies[kPelvisCarrier]; }
 };
+
+/// Adds one TriggeredEventHandler per event to `g.system` (before topology).
+void addEventHandlers(GolferSystem& golfer, GolferSystem::Impl& g);
 
 }  // namespace golfdrive::golfer

@@ -59,9 +59,45 @@ FacePoint facePointAt(const Clubhead& head, double toe_m, double up_m) {
   return pointFrom(cos_phi, sin_phi, k, n, R_R);
 }
 
+GroundContact groundContact(const Clubhead& head, const Rotation& R_GH, const Vec3& p_GFaceCentre,
+                            const Vec3& p_GBallCentre, double ball_radius_m) {
+  const Rotation R_HF = faceFrameInH(head.loft_rad, head.face_angle_rad);
+  Rotation R_GF;
+  R_GF.x = R_GH.apply(R_HF.x);
+  R_GF.y = R_GH.apply(R_HF.y);
+  R_GF.z = R_GH.apply(R_HF.z);
+  const Vec3 c_InF = R_GF.applyTranspose(p_GBallCentre - p_GFaceCentre);
+  const FacePoint fp = contactFromBallCentre(head, c_InF);
+  GroundContact g;
+  FaceContact& c = g.contact;
+  c.toe_m = fp.p_FP_InF.z;
+  c.up_m = fp.p_FP_InF.y;
+  c.p_GContact = p_GFaceCentre + R_GF.apply(fp.p_FP_InF);
+  c.n_InG = R_GF.apply(fp.n_InF);
+  // Signed: negative when the ball centre is inside the face surface.
+  c.gap_m = dot(c_InF - fp.p_FP_InF, fp.n_InF) - ball_radius_m;
+  c.on_face = insideOutline(head, c.toe_m, c.up_m);
+  g.t_up_InG = R_GF.apply(fp.t_up_InF);
+  g.t_toe_InG = R_GF.apply(fp.t_toe_InF);
+  return g;
+}
+
 bool insideOutline(const Clubhead& head, double toe_m, double up_m) {
   const double a = toe_m / head.face_half_width_m, b = up_m / head.face_half_height_m;
   return a * a + b * b <= 1.0;
 }
 
 }  // namespace golfdrive::impact::detail
+
+namespace golfdrive::impact {
+
+FaceContact faceContact(const Clubhead& head, const Rotation& R_GH, const Vec3& p_GFaceCentre,
+                        const Vec3& p_GBallCentre, double ball_radius_m) {
+  return detail::groundContact(head, R_GH, p_GFaceCentre, p_GBallCentre, ball_radius_m).contact;
+}
+
+Vec3 faceCentreNormal(const Clubhead& head, const Rotation& R_GH) {
+  return R_GH.apply(detail::faceFrameInH(head.loft_rad, head.face_angle_rad).x);
+}
+
+}  // namespace golfdrive::impact

@@ -26,6 +26,15 @@ FacePoint contactFromBallCentre(const Clubhead& head, const Vec3& p_FC_InF);
 /// t_toe and t_up are exactly toe and up. Requires |up| < roll radius.
 FacePoint facePointAt(const Clubhead& head, double toe_m, double up_m);
 
+/// The contact of a ball centre with the face of a head posed in Ground:
+/// the public FaceContact plus the local tangents the solver needs.
+struct GroundContact {
+  FaceContact contact;
+  Vec3 t_up_InG, t_toe_InG;
+};
+GroundContact groundContact(const Clubhead& head, const Rotation& R_GH, const Vec3& p_GFaceCentre,
+                            const Vec3& p_GBallCentre, double ball_radius_m);
+
 /// (toe/half width)² + (up/half height)² ≤ 1.
 bool insideOutline(const Clubhead& head, double toe_m, double up_m);
 

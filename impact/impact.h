@@ -205,6 +205,24 @@ struct ImpactResult {
 /// the ball. An off-face strike returns on_face = false and no impulse.
 ImpactResult impact(const ImpactInput& input, const ImpactModel& model);
 
+/// Where a ball centre sits against the face, geometry only (no impact):
+/// the face point whose normal passes through the ball centre, and the
+/// signed gap between ball and face along that normal (positive: apart;
+/// negative: the ball centre is inside the face surface by less than a
+/// radius). The full drive's impact event watches `gap_m`.
+struct FaceContact {
+  double gap_m = 0.0;
+  double toe_m = 0.0, up_m = 0.0;  ///< strike location (frame F)
+  bool on_face = false;            ///< inside the face outline
+  Vec3 p_GContact;                 ///< contact point in Ground
+  Vec3 n_InG;                      ///< outward face normal there
+};
+/// `p_GFaceCentre`: frame H's origin in Ground; `R_GH` its orientation.
+FaceContact faceContact(const Clubhead& head, const Rotation& R_GH, const Vec3& p_GFaceCentre,
+                        const Vec3& p_GBallCentre, double ball_radius_m);
+/// The outward face normal at the face centre, in Ground.
+Vec3 faceCentreNormal(const Clubhead& head, const Rotation& R_GH);
+
 /// Clubhead delivery at first contact (conventions.md "Clubhead delivery").
 struct Delivery {
   double clubhead_speed_mps = 0.0;   ///< speed of the face-centre point

@@ -69,26 +69,17 @@ struct Contact {
 };
 
 Contact locateContact(const ImpactInput& in, ImpactResult& r) {
-  const Clubhead& head = in.head;
-  const Rotation& R_GH = in.head_state.R_GH;
-  const Rotation R_HF = faceFrameInH(head.loft_rad, head.face_angle_rad);
-  Rotation R_GF;
-  R_GF.x = R_GH.apply(R_HF.x);
-  R_GF.y = R_GH.apply(R_HF.y);
-  R_GF.z = R_GH.apply(R_HF.z);
-  const Vec3 p_GFc = in.head_state.p_GCg - R_GH.apply(head.p_HCg_InH);
-  const Vec3 c_InF = R_GF.applyTranspose(in.p_GBallCentre - p_GFc);
-  const FacePoint fp = contactFromBallCentre(head, c_InF);
-  Contact c{p_GFc + R_GF.apply(fp.p_FP_InF), R_GF.apply(fp.n_InF), R_GF.apply(fp.t_up_InF),
-            R_GF.apply(fp.t_toe_InF)};
-  r.toe_m = fp.p_FP_InF.z;
-  r.up_m = fp.p_FP_InF.y;
-  r.p_GContact = c.p_GP;
-  r.n_contact_InG = c.n;
-  // Signed: negative when the ball centre is inside the face surface.
-  r.contact_gap_m = dot(c_InF - fp.p_FP_InF, fp.n_InF) - in.ball.radius_m;
-  r.on_face = insideOutline(head, r.toe_m, r.up_m);
-  return c;
+  const Vec3 p_GFc = in.head_state.p_GCg - in.head_state.R_GH.apply(in.head.p_HCg_InH);
+  const GroundContact g =
+      groundContact(in.head, in.head_state.R_GH, p_GFc, in.p_GBallCentre, in.ball.radius_m);
+  const FaceContact& fc = g.contact;
+  r.toe_m = fc.toe_m;
+  r.up_m = fc.up_m;
+  r.p_GContact = fc.p_GContact;
+  r.n_contact_InG = fc.n_InG;
+  r.contact_gap_m = fc.gap_m;
+  r.on_face = fc.on_face;
+  return {fc.p_GContact, fc.n_InG, g.t_up_InG, g.t_toe_InG};
 }
 
 // Coulomb sliding with the initial slip direction ŝ (tangential part of u⁻);
