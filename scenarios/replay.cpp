@@ -15,6 +15,9 @@ namespace {
 
 using Kind = ReplayShape::Kind;
 
+constexpr double kTissueDensity_kgpm3 = 1050.0;  // lean adult segments, Dempster (1955)
+constexpr std::array<std::uint8_t, 3> kBareBodyRgb{120, 150, 200};
+
 std::array<float, 12> plain(const SimTK::Transform& X) {
   const SimTK::Mat33& R = X.R().asMat33();
   std::array<float, 12> out{};
@@ -182,7 +185,51 @@ bool inertiaEllipsoid(const SimTK::MobilizedBody& body, const SimTK::State& stat
   for (int i = 0; i < 3; ++i) s.size[i] = float(std::max(std::sqrt(std::max(0.0, 5 * (sum - 2 * I[i]) / (2 * m))), 0.005));
   const SimTK::Transform X_GB = body.getBodyTransform(state);
   s.X_GS = plain(X_GB * SimTK::Transform(SimTK::Rotation(axes, true), mp.getMassCenter()));
-  s.rgb = {120, 150, 200};
+  s.rgb = kBareBodyRgb;
+  return true;
+}
+
+
+ReplayShape sphereAt(const SimTK::Vec3& p_G, double radius) {
+  ReplayShape s;
+  s.kind = Kind::Sphere;
+  s.size[0] = float(radius);
+  s.X_GS = plain(SimTK::Transform(p_G));
+  s.rgb = kBareBodyRgb;
+  return s;
+}
+
+// A body's joint centre: the origin of its mobilizer frame M, in Ground.
+SimTK::Vec3 jointInG(const SimTK::MobilizedBody& b, const SimTK::State& s) {
+  return b.getBodyTransform(s) * b.getOutboardFrame(s).p();
+}
+
+// A bare body with children drawn as bones, capsules from its joint to each
+// child's joint; the body's mass over their total length at tissue density
+// sets the radius (1 to 15 cm). False when it has no bone longer than 1 cm.
+bool addBones(const SimTK::MobilizedBody& body, const std::vector<const SimTK::MobilizedBody*>& children,
+              const SimTK::State& state, std::vector<ReplayShape>& out) {
+  const double m = body.getBodyMass(state);
+  const SimTK::Vec3 p0 = jointInG(body, state);
+  std::vector<SimTK::Vec3> ends;
+  double length = 0;
+  for (const SimTK::MobilizedBody* c : children) {
+    const SimTK::Vec3 p1 = jointInG(*c, state);
+    if ((p1 - p0).norm() > 0.01) ends.push_back(p1), length += (p1 - p0).norm();
+  }
+  if (ends.empty() || !(m > 0)) return false;
+  const double r = std::clamp(std::sqrt(m / (kTissueDensity_kgpm3 * SimTK::Pi * length)), 0.01, 0.15);
+  out.push_back(sphereAt(p0, r));
+  for (const SimTK::Vec3& p1 : ends) {
+    ReplayShape s;
+    s.kind = Kind::Cylinder;
+    s.size[0] = float(r);
+    s.size[1] = float(0.5 * (p1 - p0).norm());
+    s.X_GS = plain(SimTK::Transform(SimTK::Rotation(SimTK::UnitVec3(p1 - p0), SimTK::YAxis), 0.5 * (p0 + p1)));
+    s.rgb = kBareBodyRgb;
+    out.push_back(s);
+    out.push_back(sphereAt(p1, r));
+  }
   return true;
 }
 
@@ -230,11 +277,20 @@ void ReplayRecorder::addFrame(const SimTK::MultibodySystem& system, const SimTK:
   };
   for (const auto& g : generated) add(g);
   for (const auto& g : extra_InG) add(g);
+  // Bodies the model and the caller leave bare: bones, or the inertia ellipsoid.
+  std::vector<bool> decorated(matter.getNumBodies(), false);
+  for (const auto& g : extra_InG) decorated.at(g.getBodyId()) = true;
+  std::vector<std::vector<const SimTK::MobilizedBody*>> children(matter.getNumBodies());
   for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
     const SimTK::MobilizedBody& body = matter.getMobilizedBody(b);
+    children[body.getParentMobilizedBody().getMobilizedBodyIndex()].push_back(&body);
+  }
+  for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
+    const SimTK::MobilizedBody& body = matter.getMobilizedBody(b);
+    if (decorated[b] || body.getBody().getNumDecorations() > 0) continue;
+    if (addBones(body, children[b], state, frame.shapes)) continue;
     ReplayShape s;
-    if (body.getBody().getNumDecorations() == 0 && inertiaEllipsoid(body, state, s))
-      frame.shapes.push_back(std::move(s));
+    if (inertiaEllipsoid(body, state, s)) frame.shapes.push_back(std::move(s));
   }
   m_all.frames.push_back(std::move(frame));
 }

@@ -9,7 +9,9 @@
 /// Use from a run (the drive calls addFrame at its CSV samples):
 ///
 ///     ReplayRecorder rec;                       // 240 Hz, 2 kHz within ±20 ms of impact
-///     ... at every sample: rec.addFrame(system, state, {ball, tee, trajectory});
+///     ... at every sample (state realized to Position or further):
+///         extras = {ball, tee, trajectory line} + clubReplayGeometry(golfer, state);  // replay_golfer.h
+///         rec.addFrame(golfer.system(), state, extras);
 ///     rec.setEventTime(t_impact_s);             // once known (any time before write)
 ///     rec.write(dir + "/" + kReplayFileName);
 ///
@@ -99,10 +101,11 @@ public:
 
   /// Captures the decorations `system` generates for `state` (realized to
   /// Position or further: every subsystem's, the bodies' own included) and
-  /// `extra_InG` (their body id is honoured; 0 = Ground). Bodies with no decoration of their own are shown by their
-  /// inertia ellipsoid, a solid ellipsoid with the body's mass and central
-  /// inertia (so every segment is seen even when the model adds no
-  /// geometry). Times must not decrease.
+  /// `extra_InG` (their body id is honoured; 0 = Ground). A body with no
+  /// decoration of its own (on its Body or among the extras) is still
+  /// drawn: as bones, capsules from its joint to its children's joints, or,
+  /// with no child, as its inertia ellipsoid (the solid ellipsoid of its
+  /// mass and central inertia). Times must not decrease.
   void addFrame(const SimTK::MultibodySystem& system, const SimTK::State& state,
                 const std::vector<SimTK::DecorativeGeometry>& extra_InG);
   /// The impact time the rate refines around (NaN: none).

@@ -6,6 +6,7 @@
 
 #include <Simbody.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "core/input_error.h"
 #include "golfer/golfer.h"
 #include "scenarios/replay.h"
+#include "scenarios/replay_golfer.h"
 #include "scenarios/replay_render.h"
 #include "shaft/shaft.h"
 #include "tests/replay/png_read.h"
@@ -32,13 +34,14 @@ std::string scratch(const std::string& name) {
 }
 
 // The first 0.4 s of the Table 4.4 backswing with the rigid driver, every
-// integrator step recorded with a ball and a tee; the club's mass centre
-// in Ground kept per frame time.
+// integrator step recorded with a ball, a tee and the club's geometry;
+// per frame time, where the physics put the club and the joints.
 struct RecordedSwing {
   Replay replay;
-  std::map<double, SimTK::Vec3> club_com_at;
-  int bodies_with_mass = 0;
+  std::map<double, SimTK::Vec3> club_com_at, face_centre_at;
+  std::map<double, std::vector<SimTK::Vec3>> bone_ends_at;  ///< joints of bodies with a massive parent
   SimTK::Vec3 ball_centre;
+  double add_frame_s = 0;  ///< wall time in addFrame (printed, not asserted: shared machine)
 };
 
 const RecordedSwing& swing() {
@@ -54,38 +57,50 @@ const RecordedSwing& swing() {
     const Vec3 b = pose.ball_centre_m;
     out.ball_centre = SimTK::Vec3(b.x, b.y, b.z);
     const double r = golfer::AddressOptions{}.ball_radius_m;
-    const std::vector<SimTK::DecorativeGeometry> extras = {
+    const std::vector<SimTK::DecorativeGeometry> ball_and_tee = {
         SimTK::DecorativeSphere(r).setTransform(SimTK::Transform(out.ball_centre)).setColor(SimTK::White),
         SimTK::DecorativeCylinder(0.004, 0.5 * (b.y - r))
             .setTransform(SimTK::Transform(SimTK::Vec3(b.x, 0.5 * (b.y - r), b.z)))
             .setColor(SimTK::Orange)};
     ReplayRecorder recorder(ReplayRate{240, 2000, 0.02});
-    golfer::simulateSwing(params, *club, pose, golfer::ActivationSchedule{}, settings,
-                          [&](const golfer::GolferSystem& g, const SimTK::State& s) {
-                            recorder.addFrame(g.system(), s, extras);
-                            const SimTK::MobilizedBody& head = g.club().head;
-                            out.club_com_at[s.getTime()] = head.findMassCenterLocationInGround(s);
-                            if (out.bodies_with_mass == 0) {
-                              const auto& matter = g.system().getMatterSubsystem();
-                              for (SimTK::MobilizedBodyIndex i(1); i < matter.getNumBodies(); ++i)
-                                out.bodies_with_mass += matter.getMobilizedBody(i).getBodyMass(s) > 0;
-                            }
-                            return false;
-                          });
+    golfer::simulateSwing(
+        params, *club, pose, golfer::ActivationSchedule{}, settings,
+        [&](const golfer::GolferSystem& g, const SimTK::State& s) {
+          std::vector<SimTK::DecorativeGeometry> extras = ball_and_tee;
+          for (const auto& d : clubReplayGeometry(g, s)) extras.push_back(d);
+          const auto t0 = std::chrono::steady_clock::now();
+          recorder.addFrame(g.system(), s, extras);
+          out.add_frame_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          const SimTK::MobilizedBody& head = g.club().head;
+          out.club_com_at[s.getTime()] = head.findMassCenterLocationInGround(s);
+          out.face_centre_at[s.getTime()] = (head.getBodyTransform(s) * g.club().X_HeadBody_H).p();
+          const auto& matter = g.system().getMatterSubsystem();
+          for (SimTK::MobilizedBodyIndex i(1); i < matter.getNumBodies(); ++i) {
+            const SimTK::MobilizedBody& body = matter.getMobilizedBody(i);
+            const SimTK::MobilizedBody& parent = body.getParentMobilizedBody();
+            if (parent.getMobilizedBodyIndex() != 0 && parent.getBodyMass(s) > 0 &&
+                parent.getMobilizedBodyIndex() != g.club().grip.getMobilizedBodyIndex())
+              out.bone_ends_at[s.getTime()].push_back(body.getBodyTransform(s) * body.getOutboardFrame(s).p());
+          }
+          return false;
+        });
     out.replay = recorder.replay();
+    std::printf("addFrame: %d frames, %.1f us each\n", recorder.recordedFrames(),
+                1e6 * out.add_frame_s / recorder.recordedFrames());
     return out;
   }();
   return rec;
 }
 
-std::vector<const ReplayShape*> ellipsoids(const ReplayFrame& f) {
-  std::vector<const ReplayShape*> out;
-  for (const auto& s : f.shapes)
-    if (s.kind == ReplayShape::Kind::Ellipsoid) out.push_back(&s);
-  return out;
-}
-
 SimTK::Vec3 origin(const ReplayShape& s) { return {s.X_GS[9], s.X_GS[10], s.X_GS[11]}; }
+
+// Distance from p to the nearest shape of `kind` in the frame.
+double nearest(const ReplayFrame& f, ReplayShape::Kind kind, const SimTK::Vec3& p) {
+  double d = SimTK::Infinity;
+  for (const auto& s : f.shapes)
+    if (s.kind == kind) d = std::min(d, (origin(s) - p).norm());
+  return d;
+}
 
 TEST(Replay, RecordsEverySegmentAndTheClubWhereTheyAre) {
   const RecordedSwing& r = swing();
@@ -93,30 +108,23 @@ TEST(Replay, RecordsEverySegmentAndTheClubWhereTheyAre) {
   // longer than 1/240 s (the first step of each 1/240 s bin is kept).
   ASSERT_GE(r.replay.frames.size(), 20u);
   ASSERT_LE(r.replay.frames.size(), 0.4 * 240 + 2);
+  // Float storage: positions to 1e-6 m at golfer scale.
   for (const ReplayFrame& f : r.replay.frames) {
-    // The golfer and club carry no decoration of their own yet: each body
-    // with mass appears as its inertia ellipsoid (8 segments, the head on
-    // the torso, and the club).
-    ASSERT_EQ(int(ellipsoids(f).size()), r.bodies_with_mass) << f.time_s;
-    EXPECT_GE(r.bodies_with_mass, 9);
+    // The segments carry no decoration of their own: each is drawn as
+    // bones whose joint spheres sit on the joint centres.
+    const auto& ends = r.bone_ends_at.at(f.time_s);
+    EXPECT_GE(ends.size(), 7u);  // torso, both shoulders, elbow, both wrists, lead grip...
+    for (const SimTK::Vec3& p : ends) EXPECT_LT(nearest(f, ReplayShape::Kind::Sphere, p), 1e-5) << f.time_s;
+    // The club head ellipsoid is 55 mm behind the face centre; the club's
+    // inertia ellipsoid is not drawn, since its geometry was given.
+    EXPECT_NEAR(nearest(f, ReplayShape::Kind::Ellipsoid, r.face_centre_at.at(f.time_s)), 0.055, 1e-5);
+    EXPECT_GT(nearest(f, ReplayShape::Kind::Ellipsoid, r.club_com_at.at(f.time_s)), 0.01);
+    // The ball and tee (extra Ground geometry) are in every frame, unmoved.
+    EXPECT_LT(nearest(f, ReplayShape::Kind::Sphere, r.ball_centre), 1e-6);
   }
-  // The club's ellipsoid is centred on the club's mass centre (float storage: 1e-6 m).
-  for (const ReplayFrame& f : {r.replay.frames.front(), r.replay.frames.back()}) {
-    const SimTK::Vec3 com = r.club_com_at.at(f.time_s);
-    double nearest = SimTK::Infinity;
-    for (const ReplayShape* e : ellipsoids(f)) nearest = std::min(nearest, (origin(*e) - com).norm());
-    EXPECT_LT(nearest, 1e-5) << f.time_s;
-  }
-  // The backswing lifts the club: its mass centre rises by more than 0.3 m in 0.4 s.
-  const double rise = r.club_com_at.rbegin()->second[1] - r.club_com_at.begin()->second[1];
-  EXPECT_GT(rise, 0.3);
-  // The ball and tee (extra Ground geometry) are in every frame, unmoved.
-  for (const ReplayFrame& f : r.replay.frames) {
-    int balls = 0;
-    for (const auto& s : f.shapes)
-      if (s.kind == ReplayShape::Kind::Sphere && (origin(s) - r.ball_centre).norm() < 1e-6) ++balls;
-    EXPECT_EQ(balls, 1);
-  }
+  // The backswing lifts the club: its head rises more than 0.5 m in 0.4 s.
+  const double rise = r.face_centre_at.rbegin()->second[1] - r.face_centre_at.begin()->second[1];
+  EXPECT_GT(rise, 0.5);
 }
 
 TEST(Replay, InertiaEllipsoidHasTheBodysMassAndInertia) {
@@ -283,32 +291,34 @@ TEST(ReplayFrames, BothCamerasShowTheClubMoving) {
   const RecordedSwing& r = swing();
   const std::string dir = scratch("frames") + "/frames";
   ReplayFrameOptions o;
-  o.width_px = 200, o.height_px = 150;
+  o.width_px = 320, o.height_px = 240;
   o.every = int(r.replay.frames.size()) - 1;  // the first and the last frame
   o.video = false;
   const ReplayFrameFiles files = renderReplayFrames(r.replay, dir, o);
   ASSERT_EQ(files.frames.size(), 2u);
-  const SimTK::Vec3 com_first = r.club_com_at.at(r.replay.frames.front().time_s);
-  const SimTK::Vec3 com_last = r.club_com_at.at(r.replay.frames[size_t(o.every)].time_s);
+  // The head's centre, 55 mm behind the face centre along -x of H; near
+  // enough the face centre for a 5-pixel patch (3 cm per pixel here).
+  const SimTK::Vec3 head_first = r.face_centre_at.at(r.replay.frames.front().time_s);
+  const SimTK::Vec3 head_last = r.face_centre_at.at(r.replay.frames[size_t(o.every)].time_s);
   for (int v = 0; v < 2; ++v) {
     ASSERT_EQ(files.frames[v].size(), 2u);
     const std::string name = viewName(o.views[v]);
     EXPECT_EQ(fs::path(files.frames[v][0]).filename().string(), name + "_0001.png");
     const RgbImage a = readPngForTest(files.frames[v][0]), b = readPngForTest(files.frames[v][1]);
-    ASSERT_EQ(a.width, 200);
+    ASSERT_EQ(a.width, 320);
     // Not blank: a uniform image has zero variance; sky, grass, golfer
     // and club give thousands (8-bit luminance squared).
     EXPECT_GT(luminanceVariance(a), 100.0) << name;
     EXPECT_GT(luminanceVariance(b), 100.0) << name;
-    // The club is drawn where the swing put it: the patch at the club's
-    // mass centre changes when the club leaves it and when it arrives.
-    const Camera cam = frameReplay(r.replay, o.views[v], 200.0 / 150.0);
-    const auto p_first = project(cam, com_first, 200, 150), p_last = project(cam, com_last, 200, 150);
+    // The club is drawn where the swing put it: the patch at the head
+    // changes when the head leaves it and when it arrives.
+    const Camera cam = frameReplay(r.replay, o.views[v], 320.0 / 240.0);
+    const auto p_first = project(cam, head_first, 320, 240), p_last = project(cam, head_last, 320, 240);
     for (auto p : {p_first, p_last}) {
       ASSERT_GE(p.first, 2) << name;
-      ASSERT_LT(p.first, 198) << name;
+      ASSERT_LT(p.first, 318) << name;
       ASSERT_GE(p.second, 2) << name;
-      ASSERT_LT(p.second, 148) << name;
+      ASSERT_LT(p.second, 238) << name;
     }
     EXPECT_GE(patchDifference(a, b, p_first), 10) << name;
     EXPECT_GE(patchDifference(a, b, p_last), 10) << name;
