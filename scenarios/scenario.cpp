@@ -1,10 +1,12 @@
 #include "scenarios/scenario.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "core/input_error.h"
 #include "core/version.h"
+#include "scenarios/drive_config.h"
 #include "scenarios/flight_config.h"
 #include "scenarios/yaml_reader.h"
 
@@ -14,19 +16,27 @@ namespace golfdrive::scenarios {
 extern const char* const kEmbeddedNominalScenario;
 extern const char* const kEmbeddedNominalScenarioName;
 
-Scenario parseScenario(const std::string& text, const std::string& source_name) {
+namespace {
+Scenario parse(const std::string& text, const std::string& source_name,
+               const std::string& base_dir) {
   const YamlMap root = YamlMap::loadString(text, source_name);
   Scenario s;
   s.source_name = source_name;
   s.sha256 = sha256Hex(text);
   s.name = root.text("name", "");
   s.description = root.text("description", "");
-  s.task = root.choice("task", {"flight"}, "flight");
+  s.task = root.choice("task", {"flight", "simulate"}, "flight");
   s.seed = root.integer("seed", {0, 2147483647.0}, 1);
   s.flight = readFlightParams(root);
   if (s.task == "flight") s.launch = readLaunch(root.map("launch"));
+  if (s.task == "simulate") s.drive = readDriveSetup(root, base_dir, s.flight);
   root.finish();
   return s;
+}
+}  // namespace
+
+Scenario parseScenario(const std::string& text, const std::string& source_name) {
+  return parse(text, source_name, "");
 }
 
 Scenario loadScenarioFile(const std::string& path) {
@@ -34,7 +44,7 @@ Scenario loadScenarioFile(const std::string& path) {
   if (!in) throw InputError(path + ": cannot open scenario file");
   std::stringstream buf;
   buf << in.rdbuf();
-  return parseScenario(buf.str(), path);
+  return parse(buf.str(), path, std::filesystem::path(path).parent_path().string());
 }
 
 Scenario embeddedDefaultScenario() {

@@ -4,15 +4,18 @@
 /// validated with line numbers, then immutable for the run.
 ///
 ///   name, description            free text
-///   task: flight                 (simulate, optimize, sweep follow)
+///   task: flight | simulate      (optimize, sweep follow)
 ///   seed: 1                      recorded in results
 ///   launch: {...}                task flight: the launch conditions
+///   golfer, club, schedule, tee, task simulate: the drive (drive_config.h)
+///   impact, swing, outputs
 ///   ball, weather, flight        see flight_config.h
 
 #include <string>
 
 #include "ballflight/ballflight.h"
 #include "core/launch.h"
+#include "scenarios/drive.h"
 
 namespace golfdrive::scenarios {
 
@@ -23,15 +26,16 @@ struct Scenario {
   std::string description;
   std::string task;
   int seed = 1;
-  LaunchConditions launch;
+  LaunchConditions launch;          ///< task flight
   ballflight::FlightParams flight;
+  DriveSetup drive;                 ///< task simulate (flight params included)
 };
 
 Scenario loadScenarioFile(const std::string& path);
 Scenario parseScenario(const std::string& text, const std::string& source_name);
 
 /// The default scenario compiled into the program (the README's first
-/// command runs it): scenarios/nominal_launch.yaml.
+/// command runs it): scenarios/nominal_drive.yaml.
 Scenario embeddedDefaultScenario();
 
 }  // namespace golfdrive::scenarios

@@ -226,6 +226,11 @@ YamlMap YamlMap::map(const std::string& key) const {
   return YamlMap(shared);
 }
 
+bool YamlMap::isMap(const std::string& key) const {
+  const YAML::Node n = m_impl->node[key];
+  return n && n.IsMap();
+}
+
 std::optional<YamlMap> YamlMap::optionalMap(const std::string& key) const {
   if (!has(key)) return std::nullopt;
   return map(key);

@@ -41,6 +41,9 @@ public:
   YamlMap& operator=(YamlMap&&) noexcept;
 
   bool has(const std::string& key) const;
+  /// True when `key` is present and holds a mapping (a section inline),
+  /// false for a scalar (e.g. a file name) or when absent.
+  bool isMap(const std::string& key) const;
 
   double number(const std::string& key, Range range) const;
   double number(const std::string& key, Range range, double default_value) const;

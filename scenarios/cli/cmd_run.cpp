@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "scenarios/cli/commands.h"
+#include "scenarios/drive_report.h"
 #include "scenarios/flight_tasks.h"
 #include "scenarios/scenario.h"
 #include "core/version.h"
@@ -22,7 +23,10 @@ void addRunCommand(CLI::App& app, int& exit_code) {
                                       : scenarios::loadScenarioFile(*scenario_path);
     std::cout << "golfdrive " << versionString() << "  scenario " << s.source_name << "\n";
     if (!s.description.empty()) std::cout << "         " << s.description << "\n";
-    scenarios::runFlightScenario(s, *out_dir);
+    if (s.task == "simulate")
+      scenarios::runDriveScenario(s, *out_dir);
+    else
+      scenarios::runFlightScenario(s, *out_dir);
     exit_code = 0;
   });
 }

@@ -1,0 +1,113 @@
+#pragma once
+/// @file
+/// The full drive (scenario `task: simulate`): the golfer swings from
+/// address; a Simbody triggered event finds the first clubface-ball
+/// contact (witness: the ball centre's gap from the face along the face
+/// normal, in the clubface frame, localised to 1 µs); the impact module
+/// turns the clubhead's state and the teed ball into launch conditions;
+/// the ball-flight integrator flies the ball from the tee with the
+/// scenario's wind and air. Data flow: scenario -> DriveSetup -> golfer
+/// system -> swing -> impact -> flight -> DriveResult.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ballflight/ballflight.h"
+#include "core/units.h"
+#include "golfer/golfer.h"
+#include "impact/impact.h"
+#include "shaft/shaft.h"
+
+namespace golfdrive::scenarios {
+
+/// Tees are pushed 0.5 in into the ground (the thesis's tee lengths are
+/// whole tees: a "4 in tee" holds the ball's bottom 3.5 in up).
+inline constexpr double kTeeInGround_m = 0.0127;
+
+/// Where the ball sits: on a tee of `length_m`, moved by the offsets from
+/// the point where the address pose's face centre touches it.
+struct TeeSetup {
+  double length_m = 0.1016;          ///< 4 in
+  double ball_x_offset_m = 0.0;      ///< + downrange of its address position
+  double ball_z_offset_m = 0.0;      ///< + away from the golfer
+  double ballBottomHeight_m() const { return length_m - kTeeInGround_m; }
+};
+
+/// What a run writes besides results.json.
+struct DriveOutputs {
+  bool swing_csv = true, flight_csv = true, replay = true, plots = true;
+};
+
+/// Everything a drive needs, SI, resolved from the scenario's files.
+struct DriveSetup {
+  golfer::GolferParams golfer;
+  golfer::AddressOptions address;     ///< tee height and ball radius follow `tee` and `flight.ball`
+  std::string club_model = "rigid";
+  shaft::ClubDescription club;
+  std::string club_name;
+  golfer::ActivationSchedule schedule;
+  std::string schedule_provenance;    ///< where the schedule came from (scenario text)
+  TeeSetup tee;
+  std::string impact_model = impact::kDefaultImpactModel;
+  golfer::SwingSettings swing;
+  /// false: the swing runs on through the follow-through after impact,
+  /// the ball's impulse applied to the clubhead.
+  bool stop_at_impact = false;
+  ballflight::FlightParams flight;
+  DriveOutputs outputs;
+};
+
+/// The impact module's ball from the flight's ball (one ball per scenario).
+impact::Ball impactBall(const ballflight::BallProperties& ball);
+
+/// The golfer at address with its club and the teed ball.
+struct DriveRig {
+  std::unique_ptr<shaft::ClubModel> club;
+  golfer::AddressPose pose;
+  Vec3 p_GBallCentre_m;   ///< the teed ball's centre
+};
+/// Solves the address pose; InputError if it does not converge.
+DriveRig prepareDrive(const DriveSetup& setup);
+
+/// Clubhead delivery at first contact, conventions.md meanings.
+struct DeliveryReport {
+  double clubhead_speed_mps = 0, attack_angle_rad = 0, club_path_rad = 0, face_angle_rad = 0,
+         dynamic_loft_rad = 0;
+};
+DeliveryReport deliveryFromHead(const impact::HeadState& head_state, const impact::Clubhead& head,
+                                const Vec3& v_GFaceCentre_mps);
+
+/// The result of one drive.
+struct DriveResult {
+  golfer::SwingResult swing;          ///< rows: golfer columns + shaft deflection columns
+  golfer::FeasibilityReport feasibility;
+  bool impact_found = false;          ///< the face reached the ball
+  bool strike_on_face = false;        ///< ... inside the face outline
+  double impact_time_s = 0.0;
+  double impact_gap_m = 0.0;          ///< witness at the handled event (|.| ≤ speed × 1 µs)
+  DeliveryReport delivery;
+  impact::ImpactResult impact;
+  bool flown = false;
+  ballflight::FlightResult flight;
+  shaft::ShaftDeflection shaft_at_impact;  ///< thesis Sec. 4.1.5 (zero for a rigid club)
+  double simulated_time_s = 0.0;     ///< where the swing ended
+  double wall_s = 0.0;
+};
+
+/// Observers of a drive beyond its result (e.g. the replay recorder).
+struct DriveObservers {
+  /// Each output sample of the swing with the ball's centre then (on its
+  /// tee until impact, then in flight).
+  /// `flight`: the ball's flight once it has been struck, else null.
+  std::function<void(const golfer::GolferSystem&, const SimTK::State&, const Vec3& p_GBall,
+                     const ballflight::FlightResult* flight)>
+      on_swing_sample;
+};
+
+/// Runs swing -> impact -> flight. Throws InputError for a setup the
+/// modules reject; a swing that misses the ball is a result, not an error.
+DriveResult simulateDrive(const DriveSetup& setup, const DriveRig& rig,
+                          const DriveObservers& observers = {});
+
+}  // namespace golfdrive::scenarios
