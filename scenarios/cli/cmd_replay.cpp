@@ -135,7 +135,14 @@ void runReplay(const ReplayOptions& o, int& exit_code) {
     exit_code = kExitBadInput;
     return;
   }
-  showInVisualizer(replay, visualizer);
+  try {
+    showInVisualizer(replay, visualizer);
+  } catch (const std::exception& e) {  // the viewer could not start or talk to the display
+    std::fprintf(stderr, "golfdrive replay: the Simbody Visualizer failed (%s); use `golfdrive replay %s --frames`\n",
+                 e.what(), o.dir.c_str());
+    exit_code = kExitBadInput;
+    return;
+  }
   exit_code = 0;
 }
 
