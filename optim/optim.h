@@ -179,4 +179,35 @@ MinimizeResult minimizePatternSearch(const WorkerObjective& f, const std::vector
                                      const Box& box, const PatternSearchOptions& options,
                                      const ProgressCallback& progress = {});
 
+// ---------------------------------------------------------------- genetic algorithm
+
+struct GeneticOptions {
+  int population = 0;              ///< 0: max(20, 2n)
+  int elite = 0;                   ///< survivors copied unchanged; 0: ⌈0.05·population⌉ (MATLAB ga's default)
+  int tournament_size = 2;
+  double crossover_fraction = 0.8; ///< children by crossover; the rest by mutation only (MATLAB ga's default)
+  double blend_alpha = 0.5;        ///< BLX-α crossover (Eshelman & Schaffer 1993)
+  double mutation_scale = 0.1;     ///< Gaussian σ as a fraction of each range, at generation 0
+  double mutation_shrink = 1.0;    ///< σ falls linearly to (1 − shrink)·σ0 over the budget (MATLAB's mutationgaussian)
+  unsigned long long seed = 1;
+  int max_evaluations = 2000;
+  /// Stop when the best value improved by less than stall_tolerance·(1 + |f|)
+  /// over the last stall_generations generations.
+  int stall_generations = 50;
+  double stall_tolerance = 1e-6;
+  int threads = 1;
+  std::string checkpoint_path;     ///< as CmaesOptions
+  bool resume = false;
+};
+
+/// Real-coded generational genetic algorithm: tournament selection, blend
+/// (BLX-α) crossover, Gaussian mutation, elitism; genes stay inside the box
+/// (children are clipped to it). The first population is x0 plus uniform
+/// draws in the box. As minimizeCmaes, a generation is drawn from one
+/// seeded generator before it is evaluated in parallel: the result depends
+/// on the seed, never on the thread count; checkpoints per generation plus
+/// the evaluation journal make a killed run resume without repeating work.
+MinimizeResult minimizeGenetic(const WorkerObjective& f, const std::vector<double>& x0, const Box& box,
+                               const GeneticOptions& options, const ProgressCallback& progress = {});
+
 }  // namespace golfdrive::optim
