@@ -252,6 +252,37 @@ TEST(FeasibilityMonitor, ResetStartsAFreshSwing) {
   EXPECT_TRUE(m.report().feasible());
 }
 
+// One system, one monitor, two swings (the optimiser's worker loop): the
+// second swing after reset() reports exactly what the first did, and what a
+// fresh system's swing reports (same inputs, same result).
+TEST(FeasibilityMonitor, ReusedOnOneSystemReportsTheSameSwingAlike) {
+  SwingSettings settings;
+  settings.sample_interval_s = -1;
+  settings.duration_s = 0.9;  // past the downswing start: every check has data
+  const ActivationSchedule s;
+  GolferSystem sys(GolferParams{}, club(), address(), s, settings);
+  FeasibilityMonitor m(sys, windowOf(address()), downswingStart(s));
+  const auto observer = [&](const GolferSystem& g, const SimTK::State& st) {
+    m.observe(g, st);
+    return false;
+  };
+  simulateSwing(sys, observer);
+  const FeasibilityReport first = m.report();
+  m.reset(windowOf(address()), downswingStart(s));
+  simulateSwing(sys, observer);
+  const FeasibilityReport& second = m.report();
+  EXPECT_GT(first.steps_observed, 50);
+  EXPECT_EQ(second.steps_observed, first.steps_observed);
+  EXPECT_EQ(second.rom_excess, first.rom_excess);
+  EXPECT_EQ(second.intersecting_pairs, first.intersecting_pairs);
+  EXPECT_EQ(second.intersecting_pair_time_s, first.intersecting_pair_time_s);
+  EXPECT_EQ(second.min_window_distance_m, first.min_window_distance_m);
+  EXPECT_EQ(second.max_ground_penetration_m, first.max_ground_penetration_m);
+  // The downswing was observed (at 0.9 s the head is still high behind).
+  EXPECT_LT(first.min_window_distance_m, 1e9);
+  EXPECT_GE(first.min_window_distance_time_s, downswingStart(s));
+}
+
 TEST(FeasibilityMonitor, RejectsBadOptions) {
   GolferSystem g(GolferParams{}, club(), address(), ActivationSchedule{}, SwingSettings{});
   FeasibilityOptions o;
