@@ -33,6 +33,16 @@ double shaftMass_kg(const ShaftProfile& profile, double length_m) {
   return integrate([&](double x) { return profile.massPerLength(x); }, length_m);
 }
 
+ShaftMassMoments shaftMassMoments(const ShaftProfile& s, double L) {
+  ShaftMassMoments m;
+  m.mass_kg = shaftMass_kg(s, L);
+  m.first_kgm = integrate([&](double x) { return s.massPerLength(x) * x; }, L);
+  m.second_kgm2 = integrate([&](double x) { return s.massPerLength(x) * x * x; }, L);
+  m.section_transverse_kgm2 = integrate([&](double x) { return 0.5 * s.polarInertiaPerLength(x); }, L);
+  m.section_polar_kgm2 = integrate([&](double x) { return s.polarInertiaPerLength(x); }, L);
+  return m;
+}
+
 double installedShaftLength_m(const ClubDescription& d) {
   const RigidClub rigid(d);
   const ClubGeometry g = rigid.geometry();
@@ -82,11 +92,10 @@ ClubProperties clubProperties(const ClubDescription& d) {
   };
   // Shaft: slices of the continuous profile (the tube's own section inertia
   // ρA r²/2 about transverse axes is kept; it is < 0.1 % of the total).
-  p.shaft_mass_kg = shaftMass_kg(s, L);
-  const double s1 = integrate([&](double x) { return s.massPerLength(x) * x; }, L);
-  const double s2 = integrate([&](double x) { return s.massPerLength(x) * x * x; }, L);
-  const double ring = integrate([&](double x) { return 0.5 * s.polarInertiaPerLength(x); }, L);
-  const double polar = integrate([&](double x) { return s.polarInertiaPerLength(x); }, L);
+  const ShaftMassMoments mm = shaftMassMoments(s, L);
+  p.shaft_mass_kg = mm.mass_kg;
+  const double s1 = mm.first_kgm, s2 = mm.second_kgm2, ring = mm.section_transverse_kgm2,
+               polar = mm.section_polar_kgm2;
   {
     const double x_cg = s1 / p.shaft_mass_kg;
     const double transverse = s2 - p.shaft_mass_kg * x_cg * x_cg + ring;

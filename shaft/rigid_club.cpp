@@ -70,16 +70,24 @@ SimTK::MassProperties RigidClub::massPropertiesInK() const {
   const auto& J = h.inertia_about_cg_InH;
   const Inertia I_head_H(J.xx, J.yy, J.zz, J.xy, J.xz, J.yz);
   const Inertia I_head_K = I_head_H.reexpress(~m_X_K_H.R());
-  // Shaft: a uniform thin tube from the tip to the butt (real shafts are a
-  // little butt-heavy; the head dominates the club's inertia).
+  // Shaft: the profile's ρA(x) over the installed length (butt to hosel
+  // tip), scaled to shaft_mass_kg; its CG and central inertia from the
+  // mass moments about the butt, the tube's section inertia kept.
   const double y_butt = d.lead_grip_from_butt_m;
-  const double y_tip = y_butt - m_tip_to_butt_m;
   const double r = 0.5 * d.shaft_butt_diameter_m;
   const auto tube = [r](double m, double len) {
     const double transverse = m * (len * len / 12.0 + r * r / 2.0);
     return Inertia(transverse, m * r * r, transverse);
   };
-  const Vec3 p_KShaftCg(0, 0.5 * (y_tip + y_butt), 0);
+  const ShaftMassMoments mm = shaftMassMoments(d.shaft_profile, m_tip_to_butt_m);
+  if (!(mm.mass_kg > 0.0))
+    throw InputError("club: the shaft profile's mass per length integrates to a non-positive mass");
+  const double scale = d.shaft_mass_kg / mm.mass_kg;
+  const double x_cg = mm.first_kgm / mm.mass_kg;
+  const double transverse =
+      scale * (mm.second_kgm2 - mm.mass_kg * x_cg * x_cg + mm.section_transverse_kgm2);
+  const Inertia shaft_central(transverse, scale * mm.section_polar_kgm2, transverse);
+  const Vec3 p_KShaftCg(0, y_butt - x_cg, 0);
   // Grip: a uniform tube over grip_length from the butt.
   const Vec3 p_KGripCg(0, y_butt - 0.5 * d.grip_length_m, 0);
 
@@ -91,8 +99,7 @@ SimTK::MassProperties RigidClub::massPropertiesInK() const {
   const Vec3 com = (h.mass_kg * p_KHeadCg + d.shaft_mass_kg * p_KShaftCg +
                     d.grip_mass_kg * p_KGripCg + m_cw * p_KButt) / m;
   const Inertia I_K = aboutOrigin(I_head_K, h.mass_kg, p_KHeadCg) +
-                      aboutOrigin(tube(d.shaft_mass_kg, m_tip_to_butt_m), d.shaft_mass_kg,
-                                  p_KShaftCg) +
+                      aboutOrigin(shaft_central, d.shaft_mass_kg, p_KShaftCg) +
                       aboutOrigin(tube(d.grip_mass_kg, d.grip_length_m), d.grip_mass_kg, p_KGripCg) +
                       aboutOrigin(Inertia(0.0), m_cw, p_KButt);
   return SimTK::MassProperties(m, com, I_K);

@@ -117,6 +117,26 @@ TEST(ClubProperties, AgreeWithTheFlexibleClubsBodies) {
   EXPECT_NEAR(rigid.massPropertiesInK().getMass(), p.total_mass_kg, 1e-9);
 }
 
+// The rigid club spreads its shaft mass as the profile's ρA(x) (the club
+// files set shaft_mass_kg to its integral), so mass, balance point and MOI
+// about the butt are the clubmaker's figures to round-off. (As a uniform
+// tube the butt-heavy A1 shaft put the balance point 0.3 in too far toward
+// the head and the MOI 1 % high: the tolerances below would fail.)
+TEST(ClubProperties, RigidClubCarriesTheProfilesMassDistribution) {
+  for (const char* name : {"A1.yaml", "driver_default.yaml", "B1.yaml"}) {
+    const ClubDescription d = loadClubFile(clubFile(name)).description;
+    const ClubProperties p = clubProperties(d);
+    EXPECT_NEAR(d.shaft_mass_kg, p.shaft_mass_kg, 1e-12) << name;
+    const golfdrive::shaft::RigidClub rigid(d);
+    const SimTK::MassProperties mp = rigid.massPropertiesInK();
+    const SimTK::Vec3 p_KButt = rigid.geometry().p_KButt;
+    EXPECT_NEAR(mp.getMass(), p.total_mass_kg, 1e-12) << name;
+    EXPECT_NEAR(p_KButt[1] - mp.getMassCenter()[1], p.balance_point_from_butt_m, 1e-9) << name;
+    const double moi = mp.calcShiftedInertia(p_KButt).getMoments()[2];
+    EXPECT_NEAR(moi, p.moi_about_butt_kgm2, 1e-9 * p.moi_about_butt_kgm2) << name;
+  }
+}
+
 // A driver weighs 300-330 g and balances 33-36 in from the butt; its
 // ~60 g shaft matches the profile. On the analyser, the shorter A2 (cut 1 in
 // at the butt) is stiffer than A1: a uniform cantilever with a tip mass
