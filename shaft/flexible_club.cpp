@@ -65,9 +65,11 @@ FlexibleClub::FlexibleClub(const ClubDescription& d) : m_rigid(d) {
   const BeamModes modes = modalModes(m_modal, m_installed, m_tip, m_clamp);
   m_first_bending_rad_s = 2.0 * SimTK::Pi * modes.lead_lag_hz.front();
   m_torsion_rad_s = 2.0 * SimTK::Pi * modes.torsion_hz;
+  m_params = std::make_shared<const ModalElementParams>(computeElementParams());
+  m_grip_mass = computeGripBodyMass();
 }
 
-SimTK::MassProperties FlexibleClub::gripBodyMassInK() const {
+SimTK::MassProperties FlexibleClub::computeGripBodyMass() const {
   const ClubDescription& d = m_rigid.description();
   const double butt_y = m_rigid.geometry().p_KButt[1];
   const double L = m_installed.length_m;
@@ -100,7 +102,7 @@ SimTK::MassProperties FlexibleClub::gripBodyMassInK() const {
   return SimTK::MassProperties(m, com, rest + grip + counterweight);
 }
 
-ModalElementParams FlexibleClub::elementParams() const {
+ModalElementParams FlexibleClub::computeElementParams() const {
   ModalElementParams p;
   p.modal = m_modal;
   p.tip = m_tip;
@@ -127,6 +129,7 @@ ClubBodies FlexibleClub::addTo(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gen
   b.head = head;
   b.X_HeadBody_H = m_X_T_H;
   b.total_mass_kg = gripBodyMassInK().getMass() + m_tip.mass_kg + m_modal.addon_mass_kg;
+  b.flexible_length_m = m_modal.flexible_length_m;
   return b;
 }
 

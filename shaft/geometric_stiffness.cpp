@@ -5,6 +5,7 @@
 #include "shaft/geometric_stiffness.h"
 
 #include <Eigen/Dense>
+#include <Eigen/Sparse>
 
 #include <algorithm>
 #include <cmath>
@@ -69,14 +70,20 @@ ModalShaft::Mat2 toMat2(const Eigen::Matrix2d& m) {
 constexpr double kTableMin_N = 0.0, kTableMax_N = 3000.0, kTableStep_N = 20.0;
 
 // Exact static stiffness of the tensioned FE shaft at the tip (v, v'), by
-// condensation, minus the Ritz basis's.
-Eigen::Matrix2d basisError(const Eigen::MatrixXd& K, const Eigen::MatrixXd& G, const Eigen::MatrixXd& phi,
-                           double T) {
-  const Eigen::MatrixXd KT = K + G * T;
-  const int n = int(KT.rows()), i = n - 2;
-  const Eigen::MatrixXd Kii = KT.topLeftCorner(i, i), Kit = KT.topRightCorner(i, 2);
-  const Eigen::Matrix2d cond = KT.bottomRightCorner(2, 2) - Kit.transpose() * Kii.ldlt().solve(Kit);
-  return cond - phi.transpose() * KT * phi;
+// condensation, minus the Ritz basis's. The condensed 2×2 stiffness is the
+// inverse of the tip block of the flexibility (K + T·G)⁻¹, solved with a
+// sparse LDLᵀ (the FE matrices are banded: O(n) per tension instead of a
+// dense O(n³) factorisation).
+Eigen::Matrix2d basisError(const Eigen::SparseMatrix<double>& K, const Eigen::SparseMatrix<double>& G,
+                           const Eigen::Matrix2d& phiKphi, const Eigen::Matrix2d& phiGphi, double T) {
+  const Eigen::SparseMatrix<double> KT = K + T * G;
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(KT);
+  const int n = int(KT.rows());
+  Eigen::MatrixXd unit = Eigen::MatrixXd::Zero(n, 2);
+  unit(n - 2, 0) = unit(n - 1, 1) = 1.0;
+  const Eigen::MatrixXd flex = ldlt.solve(unit);
+  const Eigen::Matrix2d cond = flex.bottomRows(2).inverse();
+  return cond - (phiKphi + T * phiGphi);
 }
 
 }  // namespace
@@ -131,11 +138,13 @@ GeometricStiffness geometricStiffness(const ShaftProfile& installed, const TipBo
   // The shaft's own tension rides along as under a uniform axial field of
   // the head's strength, T_h / m_h per unit mass outboard.
   const Eigen::MatrixXd per_N = G_fe + Tm_fe / tip.mass_kg;
-  const Eigen::Matrix2d at_zero = basisError(Ky, per_N, phi, 0.0);
+  const Eigen::SparseMatrix<double> Ky_s = Ky.sparseView(), per_N_s = per_N.sparseView();
+  const Eigen::Matrix2d phiKphi = phi.transpose() * Ky * phi, phiGphi = phi.transpose() * per_N * phi;
+  const Eigen::Matrix2d at_zero = basisError(Ky_s, per_N_s, phiKphi, phiGphi, 0.0);
   out.table_min_N = kTableMin_N;
   out.table_step_N = kTableStep_N;
   for (double T = kTableMin_N; T <= kTableMax_N + 1e-9; T += kTableStep_N)
-    out.basis_correction.push_back(toMat2(basisError(Ky, per_N, phi, T) - at_zero));
+    out.basis_correction.push_back(toMat2(basisError(Ky_s, per_N_s, phiKphi, phiGphi, T) - at_zero));
   out.head_mass_kg = tip.mass_kg;
   out.head_arm_m = (b - x_c) + tip.p_TipCg_InB.x;
   return out;

@@ -7,6 +7,7 @@
 
 #include "shaft/beam.h"
 #include "shaft/geometric_stiffness.h"
+#include "shaft/shaft.h"  // kValidTipDeflectionFraction
 
 namespace golfdrive::shaft {
 
@@ -34,12 +35,6 @@ struct ModalElementParams {
   bool geometric_stiffness = true;
   GeometricStiffness geometric;
 };
-
-/// Tip deflection beyond which the element's small-deflection kinematics
-/// are not trusted, as a fraction of the flexible length (shaft-notes: the
-/// modal element failed for tip deflections above ≈ 0.15 L, while real
-/// swings deflect the tip by tens of millimetres).
-inline constexpr double kValidTipDeflectionFraction = 0.15;
 
 /// Watches a run for tip deflections outside the element's valid range:
 /// call check() with each accepted step's state (e.g. from a step

@@ -38,6 +38,9 @@ struct ClubBodies {
   SimTK::MobilizedBody head;             ///< body carrying the clubhead
   SimTK::Transform X_HeadBody_H;         ///< clubhead frame H in `head`
   double total_mass_kg = 0.0;            ///< grip + shaft + head (+ any extra)
+  /// Bending length of a flexible club (trail-hand clamp to tip); 0 for a
+  /// rigid club. Sets the element's valid range (shaftRange()).
+  double flexible_length_m = 0.0;
 };
 
 /// The undeformed club in its grip frame K, for setting up address: where
@@ -80,8 +83,9 @@ struct ClubDescription {
   impact::Clubhead head = impact::defaultDriverHead();
   /// The flexible club's shaft: distributed mass and stiffness (beam.h),
   /// and stiffness-proportional modal damping, as the damping ratio of the
-  /// first bending and of the twist mode. (The rigid club uses
-  /// shaft_mass_kg as a uniform tube.)
+  /// first bending and of the twist mode. (The rigid club distributes
+  /// shaft_mass_kg as the profile's ρA(x) over the installed length: exact
+  /// when shaft_mass_kg is the profile's ∫ρA, as the club files set it.)
   ShaftProfile shaft_profile;
   double bending_damping_ratio = 0.02;
   double torsion_damping_ratio = 0.02;
@@ -128,14 +132,17 @@ public:
   const ShaftProfile& installedProfile() const { return m_installed; }
   const Clamp& clamp() const { return m_clamp; }
   const TipBody& tipBody() const { return m_tip; }
-  SimTK::MassProperties gripBodyMassInK() const;
+  /// Everything the modal element is built from (modal_element.h).
+  const ModalElementParams& elementParams() const { return *m_params; }
+  const SimTK::MassProperties& gripBodyMassInK() const { return m_grip_mass; }
   /// Head body (tip frame T: beam axes at the undeformed tip).
   SimTK::MassProperties headBodyMassInT() const;
   const SimTK::Transform& X_K_Clamp() const { return m_X_K_Clamp; }
   const SimTK::Transform& X_T_H() const { return m_X_T_H; }
 
 private:
-  ModalElementParams elementParams() const;
+  ModalElementParams computeElementParams() const;
+  SimTK::MassProperties computeGripBodyMass() const;
   RigidClub m_rigid;          // the same geometry (K, H, butt) as the rigid club
   ShaftProfile m_installed;   // the profile over the installed length
   Clamp m_clamp;
@@ -143,6 +150,10 @@ private:
   ModalShaft m_modal;
   double m_first_bending_rad_s = 0.0, m_torsion_rad_s = 0.0;
   SimTK::Transform m_X_K_Clamp, m_X_T_H;
+  // Built once in the constructor (the geometric-stiffness table costs an
+  // FE analysis): addTo then only builds the Simbody bodies.
+  std::shared_ptr<const ModalElementParams> m_params;
+  SimTK::MassProperties m_grip_mass;
 };
 
 /// Club variants by name: "rigid", "flexible".
@@ -178,6 +189,14 @@ ClubProperties clubProperties(const ClubDescription& d);
 double installedShaftLength_m(const ClubDescription& d);
 /// ∫ρA dx over [0, length_m] of the profile (kg).
 double shaftMass_kg(const ShaftProfile& profile, double length_m);
+/// The shaft's mass integrals over [0, length_m] from the butt: ∫ρA,
+/// ∫ρA x, ∫ρA x² (the moments about the butt), and the thin tube's section
+/// inertias ∫½ρJ (transverse) and ∫ρJ (polar) per beam.h.
+struct ShaftMassMoments {
+  double mass_kg = 0.0, first_kgm = 0.0, second_kgm2 = 0.0;
+  double section_transverse_kgm2 = 0.0, section_polar_kgm2 = 0.0;
+};
+ShaftMassMoments shaftMassMoments(const ShaftProfile& profile, double length_m);
 /// "D3", "C9.5": the Lorythmic label of a point count from A0 (to 0.5).
 std::string swingweightLabel(double points);
 
@@ -195,6 +214,38 @@ struct ShaftDeflection {
 /// Zero for a rigid club.
 ShaftDeflection shaftDeflection(const ClubBodies& bodies, const ClubGeometry& geometry,
                                 const SimTK::Vec3& p_HTip, const SimTK::State& state);
+
+
+// ---- The element's valid range, the shaft at rest ----------------------------
+
+/// The modal element's small-deflection kinematics hold for tip slopes up to
+/// ~0.25 rad (geometric stiffening and foreshortening are second order
+/// beyond it) and tip deflections up to ~0.15 of the flexible length
+/// (shaft-notes: every modal variant failed for larger deflections, while
+/// real swings deflect the tip by tens of millimetres).
+inline constexpr double kModalSlopeLimit_rad = 0.25;
+inline constexpr double kValidTipDeflectionFraction = 0.15;
+
+/// Where a club's state sits against the element's valid range.
+struct ShaftRange {
+  double tip_deflection_m = 0.0;   ///< |(δy, δz)|: tip off the clamp's axis
+  double bending_slope_rad = 0.0;  ///< |(θy, θz)|: tip slope from the clamp's axis
+  /// Both under their limits (kValidTipDeflectionFraction · flexible
+  /// length, kModalSlopeLimit_rad). Always true for a rigid club.
+  bool within_valid_range = true;
+};
+/// The range reading of `bodies` in `state` (any stage: only q is read), for
+/// a per-sample `shaft_within_valid_range` flag next to shaftDeflection().
+ShaftRange shaftRange(const ClubBodies& bodies, const SimTK::State& state);
+
+/// Puts the shaft of `bodies` at its static equilibrium under gravity with
+/// the grip held where `state` has it: every speed of the head set to zero,
+/// its coordinates solved (Newton) so the gravity and elastic forces on them
+/// balance. The start of a swing from a still address (a shaft released
+/// undeformed at address rings at its first bending frequency through the
+/// backswing). `state` must hold the rest of the system's pose; the system
+/// is realised to Dynamics. No-op for a rigid club.
+void settleShaftAtRest(const ClubBodies& bodies, SimTK::State& state);
 
 
 // ---- Prescribed-grip mode (thesis Sec. 4.2: the shaft validation set-up) ----
@@ -224,9 +275,6 @@ struct PrescribedGripResult {
   double max_bending_slope_rad = 0.0;    ///< largest tip slope reached
   bool within_valid_range = true;        ///< slopes stayed under kModalSlopeLimit_rad
 };
-/// The modal element's linear shapes hold for tip slopes up to ~0.25 rad
-/// (geometric stiffening and foreshortening are second order beyond it).
-inline constexpr double kModalSlopeLimit_rad = 0.25;
 
 /// Drives the grip of the club `model` ("rigid" | "flexible") built from
 /// `d` by `motion` (natural cubic splines of each channel, the pause

@@ -4,11 +4,17 @@
 // bending plane and the twist; shaft/modal_element.h). The best of
 // --repeats runs is kept (wall time on a shared machine counts other jobs).
 #include <algorithm>
+#include <array>
+#include <ctime>
+#include <string>
 #include <cstdio>
+#include <fstream>
+#include <memory>
 
 #include "core/units.h"
 #include "golfer/golfer.h"
 #include "scenarios/cli/commands.h"
+#include "shaft/modal_element.h"
 #include "shaft/shaft.h"
 
 namespace golfdrive::cli {
@@ -25,22 +31,86 @@ golfer::SwingResult bestOf(int repeats, const golfer::GolferParams& g, const sha
   return best;
 }
 
-void benchFlexible(int repeats, double accuracy) {
+// The quasi-static tip coordinates (δy, θy, δz, θz) of the modal model at
+// this instant: the head body (clubhead + the shaft's modal add-on) loaded
+// by gravity and by the inertial load of the clamp's rigid motion,
+// F = m (g − a_rigid), at its CG; q = K⁻¹ Q with Q = (F⊥, F⊥·r_x) per
+// plane. What the shaft would bend to if its modes were infinitely fast.
+std::array<double, 4> quasiStatic(const shaft::FlexibleClub& club, const shaft::ClubBodies& b,
+                                  const SimTK::State& st) {
+  const SimTK::MassProperties mp = club.headBodyMassInT();
+  const double L = club.modal().flexible_length_m;
+  const SimTK::Transform X_GripF = b.X_GripBody_LeadGrip * club.X_K_Clamp();
+  const SimTK::Vec3 p_F_cg = SimTK::Vec3(L, 0, 0) + mp.getMassCenter();
+  const SimTK::Vec3 a_G = b.grip.findStationAccelerationInGround(st, X_GripF * p_F_cg);
+  const SimTK::Rotation R_GF = b.grip.getBodyRotation(st) * X_GripF.R();
+  const SimTK::Vec3 F_F = ~R_GF * (mp.getMass() * (SimTK::Vec3(0, -9.81, 0) - a_G));
+  const double r_x = mp.getMassCenter()[0];
+  std::array<double, 4> q{};
+  for (int plane = 0; plane < 2; ++plane) {
+    const auto& K = plane == 0 ? club.modal().stiffness_y : club.modal().stiffness_z;
+    const double f = F_F[1 + plane], m = f * r_x;
+    const double det = K[0][0] * K[1][1] - K[0][1] * K[1][0];
+    q[2 * plane] = (K[1][1] * f - K[0][1] * m) / det;
+    q[2 * plane + 1] = (-K[1][0] * f + K[0][0] * m) / det;
+  }
+  return q;
+}
+
+// One flexible swing writing the modal coordinates and their quasi-static
+// counterparts at every step (mm, mrad): where the shaft's deflection
+// comes from (load or ringing).
+void traceFlexible(const golfer::GolferParams& g, const shaft::FlexibleClub& club,
+                   const golfer::AddressPose& pose, golfer::SwingSettings s, const std::string& path) {
+  std::ofstream out(path);
+  out << "time_s,dy_mm,thy_mrad,dz_mm,thz_mrad,phi_mrad,qs_dy_mm,qs_thy_mrad,qs_dz_mm,qs_thz_mrad,grip_accel_mps2,grip_angular_accel_radps2\n";
+  const auto observer = [&](const golfer::GolferSystem& gs, const SimTK::State& st) {
+    const shaft::ClubBodies& b = gs.club();
+    gs.system().realize(st, SimTK::Stage::Acceleration);
+    const SimTK::Vector& q = b.head.getQAsVector(st);
+    const std::array<double, 4> qs = quasiStatic(club, b, st);
+    out << st.getTime();
+    for (int i = 0; i < 5; ++i) out << ',' << 1e3 * q[i];
+    for (double v : qs) out << ',' << 1e3 * v;
+    out << ',' << b.grip.findStationAccelerationInGround(st, b.X_GripBody_LeadGrip.p()).norm() << ','
+        << b.grip.getBodyAngularAcceleration(st).norm();
+    out << '\n';
+    return false;
+  };
+  const golfer::SwingResult r =
+      golfer::simulateSwing(g, club, pose, golfer::ActivationSchedule{}, s, observer);
+  std::printf("  trace: %d steps written to %s\n", r.steps, path.c_str());
+}
+
+struct BenchOptions {
+  int repeats = 3;
+  double accuracy = golfer::SwingSettings{}.accuracy;
+  double bending_damping = -1.0, torsion_damping = -1.0;  // < 0: the club's default
+  std::string trace;
+};
+
+void benchFlexible(const BenchOptions& o) {
   const golfer::GolferParams g;
-  const shaft::ClubDescription d;
+  shaft::ClubDescription d;
+  if (o.bending_damping >= 0) d.bending_damping_ratio = o.bending_damping;
+  if (o.torsion_damping >= 0) d.torsion_damping_ratio = o.torsion_damping;
   const auto rigid = shaft::makeClubModel("rigid", d);
+  const std::clock_t cpu0 = std::clock();
   const auto flexible = shaft::makeClubModel("flexible", d);
+  const double build_ms = 1e3 * double(std::clock() - cpu0) / CLOCKS_PER_SEC;
   const golfer::AddressPose pose = golfer::solveAddress(g, *rigid, golfer::AddressOptions{});
   golfer::SwingSettings s;
-  s.accuracy = accuracy;
+  s.accuracy = o.accuracy;
   s.sample_interval_s = -1;  // no output: the integration alone
   std::printf("bench flexible: 1.2 s swing, reference schedule (Table 4.4), %s at %.0e, 1 thread, "
-              "best of %d (address %s)\n",
-              s.integrator.c_str(), accuracy, repeats, pose.status.c_str());
+              "best of %d (address %s); damping ratio bending %.3f, torsion %.3f; flexible club "
+              "built in %.1f ms CPU (once per club, outside the swing)\n",
+              s.integrator.c_str(), o.accuracy, o.repeats, pose.status.c_str(),
+              d.bending_damping_ratio, d.torsion_damping_ratio, build_ms);
   std::printf("  %-9s %6s %6s %7s %9s %8s %9s %10s %11s %9s\n", "club", "steps", "rejct", "evals",
               "wall_ms", "cpu_ms", "ms/step", "mean_dt_ms", "speed_mph", "loop_m");
-  const golfer::SwingResult r = bestOf(repeats, g, *rigid, pose, s);
-  const golfer::SwingResult f = bestOf(repeats, g, *flexible, pose, s);
+  const golfer::SwingResult r = bestOf(o.repeats, g, *rigid, pose, s);
+  const golfer::SwingResult f = bestOf(o.repeats, g, *flexible, pose, s);
   for (const auto* x : {&r, &f}) {
     const int steps = std::max(1, x->steps);
     std::printf("  %-9s %6d %6d %7d %9.1f %8.1f %9.3f %10.3f %11.2f %9.1e\n",
@@ -51,18 +121,24 @@ void benchFlexible(int repeats, double accuracy) {
   std::printf("  the modes kept cost %.2fx the steps and %.2fx the CPU time of the rigid club "
               "(target: flexible <= 300 ms)\n",
               double(f.steps) / std::max(1, r.steps), f.cpu_s / std::max(1e-9, r.cpu_s));
+  if (!o.trace.empty())
+    traceFlexible(g, dynamic_cast<const shaft::FlexibleClub&>(*flexible), pose, s, o.trace);
 }
 
 void addFlexibleBench(CLI::App& bench, int& exit_code) {
   auto* cmd = bench.add_subcommand("flexible", "1.2 s flexible-club swing against the rigid club");
-  auto repeats = std::make_shared<int>(3);
-  auto accuracy = std::make_shared<double>(golfer::SwingSettings{}.accuracy);
-  cmd->add_option("--repeats", *repeats, "runs per club (best is reported)")
+  auto o = std::make_shared<BenchOptions>();
+  cmd->add_option("--repeats", o->repeats, "runs per club (best is reported)")
       ->check(CLI::Range(1, 100))->capture_default_str();
-  cmd->add_option("--accuracy", *accuracy, "integrator accuracy")
+  cmd->add_option("--accuracy", o->accuracy, "integrator accuracy")
       ->check(CLI::Range(1e-10, 1e-1))->capture_default_str();
-  cmd->callback([repeats, accuracy, &exit_code] {
-    benchFlexible(*repeats, *accuracy);
+  cmd->add_option("--bending-damping", o->bending_damping, "bending damping ratio (default: the club's)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--torsion-damping", o->torsion_damping, "torsion damping ratio (default: the club's)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--trace", o->trace, "CSV of the modal coordinates and their quasi-static values per step");
+  cmd->callback([o, &exit_code] {
+    benchFlexible(*o);
     exit_code = 0;
   });
 }
