@@ -52,40 +52,31 @@ DeliveryReport deliveryFromHead(const impact::HeadState& head_state, const impac
 
 namespace {
 
-// A ball farther than this outside the face outline, or deeper than this
-// behind the face surface, is not in front of the face: the witness holds
-// a constant positive value there, so the head passing beside or behind
-// the ball (backswing, follow-through) raises no event.
+// The witness is the gap between the ball and the face's torus surface
+// (impact.h), continuous wherever the ball is not on the torus's axis of
+// revolution (R_B behind the face). The torus closes on itself behind the
+// face, so the gap also changes sign when the head sweeps past the ball
+// with the ball entering that virtual surface; such a crossing is not a
+// face contact and the handler lets the swing go on. A crossing counts
+// when the contact point lies on the face, or within this margin of its
+// outline (the impact module then decides whether it is on the face).
 constexpr double kOutlineMargin = 1.5;   // × the face's half width / height
-constexpr double kBehindFace_m = 0.02;   // ball centre up to 2 cm into the face
-// A localised contact must be a real first contact: the impact module
-// accepts up to 1 mm of gap (ImpactInput::max_contact_gap_m). A larger
-// penetration means the ball entered the watched zone from its side.
-constexpr double kFirstContactTolerance_m = 1e-3;
 
 }  // namespace
 
 double DriveRun::witness(const golfer::GolferSystem& g, const SimTK::State& s) const {
-  if (impact_done) return 1.0;
-  const impact::FaceContact c = impact::faceContact(head, g.headRotation(s), g.faceCentre(s),
-                                                    p_GBall, ball.radius_m);
-  const bool near_outline = std::abs(c.toe_m) <= kOutlineMargin * head.face_half_width_m &&
-                            std::abs(c.up_m) <= kOutlineMargin * head.face_half_height_m;
-  if (!near_outline || c.gap_m < -kBehindFace_m) return 1.0;
-  return c.gap_m;
+  if (impact_done) return 1.0;  // rising only: raises no further event
+  return impact::faceContact(head, g.headRotation(s), g.faceCentre(s), p_GBall, ball.radius_m).gap_m;
 }
 
 bool DriveRun::onContact(const golfer::GolferSystem& g, SimTK::State& s) {
   const impact::FaceContact c = impact::faceContact(head, g.headRotation(s), g.faceCentre(s),
                                                     p_GBall, ball.radius_m);
+  const bool at_face = std::abs(c.toe_m) <= kOutlineMargin * head.face_half_width_m &&
+                       std::abs(c.up_m) <= kOutlineMargin * head.face_half_height_m &&
+                       dot(c.n_InG, p_GBall - g.faceCentre(s)) > 0.0;
+  if (!at_face) return false;  // the head swept past the ball elsewhere
   result.impact_gap_m = c.gap_m;
-  if (c.gap_m < -kFirstContactTolerance_m) {
-    // The head swept into the ball from beside the face: no face strike.
-    impact_done = true;
-    edge_contact = true;
-    result.impact_time_s = s.getTime();
-    return setup.stop_at_impact;
-  }
   impact::ImpactInput in;
   in.head = head;
   in.ball = ball;

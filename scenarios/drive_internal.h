@@ -21,7 +21,6 @@ struct DriveRun {
   impact::Ball ball;
   Vec3 p_GBall;
   bool impact_done = false;
-  bool edge_contact = false;  ///< the head reached the ball from beside the face
   DriveResult result;
 
   /// The impact event's witness (Position stage): gap ball-face, m.

@@ -14,6 +14,7 @@
 #include "core/units.h"
 #include "scenarios/drive_plots.h"
 #include "scenarios/replay.h"
+#include "scenarios/replay_golfer.h"
 #include "scenarios/results_io.h"
 
 namespace golfdrive::scenarios {
@@ -21,14 +22,13 @@ namespace {
 
 using nlohmann::json;
 
-// Ground, tee, ball and (after impact) the ball's whole flight path.
+// Club, tee, ball and (after impact) the ball's whole flight path; the
+// renderer draws the ground.
 std::vector<SimTK::DecorativeGeometry> sceneGeometry(const DriveSetup& d, const DriveRig& rig,
-                                                     const Vec3& p_GBall,
+                                                     const golfer::GolferSystem& golfer,
+                                                     const SimTK::State& state, const Vec3& p_GBall,
                                                      const ballflight::FlightResult* flight) {
-  std::vector<SimTK::DecorativeGeometry> g;
-  g.push_back(SimTK::DecorativeBrick(SimTK::Vec3(3.0, 0.002, 2.0))
-                  .setTransform(SimTK::Vec3(0.5, -0.002, 0.3))
-                  .setColor(SimTK::Vec3(0.35, 0.6, 0.3)));
+  std::vector<SimTK::DecorativeGeometry> g = clubReplayGeometry(golfer, state);
   const double tee_top_m = d.tee.ballBottomHeight_m();
   const Vec3 p_tee = rig.p_GBallCentre_m;
   g.push_back(SimTK::DecorativeCylinder(0.003, 0.5 * tee_top_m)
@@ -54,7 +54,7 @@ json nullable(bool valid, double v) { return valid && std::isfinite(v) ? json(v)
 
 std::string strikeName(const DriveResult& r) {
   if (r.impact_found) return r.strike_on_face ? "face" : "off_face";
-  return r.impact_time_s > 0 ? "edge" : "missed";
+  return "missed";
 }
 
 json feasibilityJson(const golfer::FeasibilityReport& f) {
@@ -124,7 +124,7 @@ json driveResultsJson(const Scenario& s, const DriveRig& rig, const DriveResult&
   j["max_constraint_error_m"] = r.swing.max_loop_error_m;
   j["simulated_time_s"] = r.simulated_time_s;
   j["wall_time_s"] = r.wall_s;
-  j["impact"] = {{"time_s", nullable(r.impact_time_s > 0, r.impact_time_s)},
+  j["impact"] = {{"time_s", nullable(r.impact_found, r.impact_time_s)},
                  {"witness_gap_mm", units::mToMm(r.impact_gap_m)},
                  {"model", d.impact_model},
                  {"sliding", r.impact.sliding},
@@ -154,9 +154,8 @@ void printDriveSummary(std::ostream& out, const DriveResult& r) {
   char buf[320];
   if (!r.impact_found) {
     std::snprintf(buf, sizeof buf,
-                  "Strike   none: the clubface %s the ball (closest approach of the window "
-                  "%.0f mm); nothing flown\n",
-                  r.impact_time_s > 0 ? "reached, from beside the face," : "never reached",
+                  "Strike   none: the clubface never reached the ball (closest approach of the "
+                  "ball window %.0f mm); nothing flown\n",
                   units::mToMm(r.feasibility.min_window_distance_m));
     out << buf;
     return;
@@ -191,7 +190,7 @@ DriveResult runDriveScenario(const Scenario& s, const std::string& out_dir) {
   if (d.outputs.replay)
     observers.on_swing_sample = [&](const golfer::GolferSystem& g, const SimTK::State& st,
                                     const Vec3& p_GBall, const ballflight::FlightResult* flight) {
-      recorder.addFrame(g.system(), st, sceneGeometry(d, rig, p_GBall, flight));
+      recorder.addFrame(g.system(), st, sceneGeometry(d, rig, g, st, p_GBall, flight));
     };
   DriveResult r = simulateDrive(d, rig, observers);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -203,7 +202,7 @@ DriveResult runDriveScenario(const Scenario& s, const std::string& out_dir) {
   if (d.outputs.swing_csv) writeFileAtomically(path("swing.csv"), swingCsv(r.swing));
   if (d.outputs.flight_csv && r.flown) writeFileAtomically(path("flight.csv"), trajectoryCsv(r.flight.trajectory));
   if (d.outputs.replay) {
-    if (r.impact_time_s > 0) recorder.setEventTime(r.impact_time_s);
+    if (r.impact_found) recorder.setEventTime(r.impact_time_s);
     recorder.write(path(kReplayFileName));
   }
   if (d.outputs.plots)

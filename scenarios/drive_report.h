@@ -3,7 +3,7 @@
 /// The files and summary of a simulate run (`golfdrive run`):
 ///   results.json  conventions.md keys (clubhead_speed_mph ... carry_yd,
 ///                 offline_yd, apex_yd; null where a missed ball has none),
-///                 strike ("face", "off_face", "edge", "missed"), impact,
+///                 strike ("face", "off_face", "missed"), impact,
 ///                 feasibility, address, schedule and run figures
 ///   swing.csv     the swing's samples: joints, generator torques, grip and
 ///                 face kinematics, energies, shaft deflections
