@@ -1,0 +1,22 @@
+# Reference swing: the thesis's Table 4.4 schedule, default golfer, driver A1 with its flexible shaft, 4 in tee.
+# In this model the clubhead passes the ball half a metre inside (a miss;
+# docs/golfer.md), so the record keeps the swing's time series: trunk and
+# arm joints, clubhead speed, shaft deflections.
+# Regenerate deliberately with: golfdrive reference --update
+name: reference_table_4_4_flexible
+description: Table 4.4 schedule, flexible club, 4 in tee
+task: simulate
+seed: 1
+golfer: ../../scenarios/golfers/default.yaml
+club: ../../scenarios/clubs/A1.yaml
+schedule: ../../scenarios/schedules/table_4_4.yaml
+schedule_provenance: thesis Table 4.4
+tee:
+  length_in: 4
+swing:
+  duration_s: 1.2
+  accuracy: 1.0e-4
+  sample_interval_ms: 2
+  stop_at_impact: false
+flight:
+  sample_interval_s: 0.01
