@@ -1,0 +1,406 @@
+// The swing optimisation task (optimize_task.h): global stage, local
+// pattern search, evaluation details for the history, result files.
+#include "scenarios/optimize_task.h"
+
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "core/input_error.h"
+#include "core/units.h"
+#include "core/version.h"
+#include "optim/optim.h"
+#include "scenarios/results_io.h"
+
+namespace golfdrive::scenarios {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// What history.csv and the progress line need of one evaluation.
+struct Detail {
+  double cost = 0;
+  int level = 0;
+  double carry_yd = 0, offline_yd = 0, speed_mph = 0;
+};
+
+/// Details of every evaluation by its exact point, journaled to a file so
+/// a resumed run still knows the ones the optimiser's journal replays.
+class DetailStore {
+public:
+  explicit DetailStore(std::string path) : m_path(std::move(path)) {}
+
+  void load() {
+    std::ifstream in(m_path);
+    std::string line;
+    while (std::getline(in, line)) {
+      std::istringstream ss(line);
+      Detail d;
+      std::vector<double> x;
+      if (!(ss >> d.level >> d.cost >> d.carry_yd >> d.offline_yd >> d.speed_mph)) continue;
+      double v;
+      while (ss >> v) x.push_back(v);
+      m_map[x] = d;
+    }
+  }
+  void discard() { std::remove(m_path.c_str()); }
+
+  void add(const std::vector<double>& x, const Detail& d) {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_map[x] = d;
+    std::ofstream out(m_path, std::ios::app);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%d %.17g %.17g %.17g %.17g", d.level, d.cost, d.carry_yd,
+                  d.offline_yd, d.speed_mph);
+    out << buf;
+    for (double v : x) {
+      std::snprintf(buf, sizeof buf, " %.17g", v);
+      out << buf;
+    }
+    out << '\n' << std::flush;
+  }
+
+  Detail find(const std::vector<double>& x) const {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    const auto it = m_map.find(x);
+    return it == m_map.end() ? Detail{} : it->second;
+  }
+
+private:
+  std::string m_path;
+  mutable std::mutex m_mutex;
+  std::map<std::vector<double>, Detail> m_map;
+};
+
+Detail detailOf(const SwingEvaluation& e) {
+  return {e.cost, int(e.level), e.carry_yd, e.offline_yd,
+          units::mpsToMph(e.struck ? e.delivery.clubhead_speed_mps : e.peak_clubhead_speed_mps)};
+}
+
+nlohmann::json stageJson(const optim::MinimizeResult& r) {
+  nlohmann::json history = nlohmann::json::array();
+  for (const auto& e : r.history) history.push_back({e.generation, e.index, e.f, e.x});
+  return {{"format", "golfdrive-optimize-stage-1"}, {"x_best", r.x_best}, {"f_best", r.f_best},
+          {"evaluations", r.evaluations}, {"generations", r.generations},
+          {"stop_reason", r.stop_reason}, {"history", history}};
+}
+
+optim::MinimizeResult stageFromJson(const nlohmann::json& j) {
+  if (j.value("format", "") != "golfdrive-optimize-stage-1")
+    throw InputError("not a finished optimisation stage file");
+  optim::MinimizeResult r;
+  r.x_best = j["x_best"].get<std::vector<double>>();
+  r.f_best = j["f_best"];
+  r.evaluations = j["evaluations"];
+  r.generations = j["generations"];
+  r.stop_reason = j["stop_reason"];
+  for (const auto& e : j["history"])
+    r.history.push_back({e[0].get<int>(), e[1].get<int>(), e[3].get<std::vector<double>>(), e[2].get<double>()});
+  return r;
+}
+
+bool loadStage(const std::string& path, optim::MinimizeResult& r) {
+  std::ifstream in(path);
+  if (!in) return false;
+  r = stageFromJson(nlohmann::json::parse(in));
+  return true;
+}
+
+std::string historyCsv(const ScheduleSpace& space, const DetailStore& details,
+                       const std::vector<std::pair<std::string, const optim::MinimizeResult*>>& stages) {
+  std::string out = "evaluation,stage,generation,cost,level,carry_yd,offline_yd,clubhead_speed_mph";
+  for (const auto& v : space.variables()) out += "," + v.name;
+  out += "\n";
+  int n = 0;
+  char buf[64];
+  for (const auto& [stage, result] : stages) {
+    for (const auto& e : result->history) {
+      const Detail d = details.find(e.x);
+      std::snprintf(buf, sizeof buf, "%d,%s,%d,%.6f,%d,", ++n, stage.c_str(), e.generation, e.f, d.level);
+      out += buf;
+      std::snprintf(buf, sizeof buf, "%.3f,%.3f,%.3f", d.carry_yd, d.offline_yd, d.speed_mph);
+      out += buf;
+      for (double v : e.x) {
+        std::snprintf(buf, sizeof buf, ",%.6f", v);
+        out += buf;
+      }
+      out += "\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+OptimizeOptions readOptimizeOptions(const YamlMap& m, ScheduleSpaceOptions& space) {
+  OptimizeOptions o;
+  o.algorithm = m.choice("algorithm", {"cmaes", "ga"}, o.algorithm);
+  o.local_stage = m.boolean("local_stage", o.local_stage);
+  o.max_evaluations = m.integer("max_evals", {20, 1e7}, o.max_evaluations);
+  o.global_share = m.number("global_share", {0.05, 1.0}, o.global_share);
+  o.seed = static_cast<unsigned long long>(m.integer("seed", {0, 2147483647}, int(o.seed)));
+  o.threads = m.integer("threads", {1, 256}, o.threads);
+  o.population = m.integer("population", {0, 100000}, o.population);
+  o.initial_step = m.number("initial_step", {1e-4, 1.0}, o.initial_step);
+  o.local_time_halfwidth_s =
+      1e-3 * m.number("local_time_halfwidth_ms", {1, 1000}, 1e3 * o.local_time_halfwidth_s);
+  o.local_ratio_halfwidth = m.number("local_ratio_halfwidth", {0.001, 1.0}, o.local_ratio_halfwidth);
+  // The tee height is the one extra variable of its own: the ball's X/Z
+  // position is where the window's best impact happens (Sec. 3.5.3, 5.3).
+  space.tee_height = m.boolean("optimize_tee_height", space.tee_height);
+  space.tee_height_min_m =
+      units::inToM(m.number("tee_height_min_in", {0.0, 4.0}, units::mToIn(space.tee_height_min_m)));
+  space.tee_height_max_m =
+      units::inToM(m.number("tee_height_max_in", {0.0, 4.0}, units::mToIn(space.tee_height_max_m)));
+  if (!(space.tee_height_min_m < space.tee_height_max_m))
+    m.fail("tee_height_max_in", "must be greater than tee_height_min_in");
+  m.finish();
+  return o;
+}
+
+OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const OptimizeOptions& o,
+                                const std::string& out_dir, bool resume,
+                                const OptimizeProgressSink& progress) {
+  const auto wall0 = Clock::now();
+  std::filesystem::create_directories(out_dir);
+  SwingCost cost(setup, o.threads);
+  const ScheduleSpace& space = cost.space();
+  DetailStore details(out_dir + "/evaluation_details.txt");
+  if (resume) details.load();
+  else details.discard();
+
+  const optim::WorkerObjective f = [&](const std::vector<double>& x, int worker) {
+    const SwingEvaluation e = cost.evaluate(x, worker);
+    details.add(x, detailOf(e));
+    return e.cost;
+  };
+  int evaluations_before = 0;
+  std::string stage_name;
+  const auto report = [&](const optim::MinimizeResult& so_far) {
+    if (!progress) return;
+    OptimizeProgress p;
+    p.stage = stage_name;
+    p.evaluations = evaluations_before + so_far.evaluations;
+    p.max_evaluations = o.max_evaluations;
+    p.best_cost = so_far.f_best;
+    const Detail d = details.find(so_far.x_best);
+    p.best.cost = d.cost;
+    p.best.level = CostLevel(d.level);
+    p.best.carry_yd = d.carry_yd;
+    p.best.offline_yd = d.offline_yd;
+    p.best.delivery.clubhead_speed_mps = units::mphToMps(d.speed_mph);
+    p.elapsed_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+    progress(p);
+  };
+
+  // Global stage.
+  const std::vector<double> x0 = space.toVector(
+      setup.start, {setup.space.tee_height, setup.address.tee_height_m});
+  const int global_budget = o.local_stage ? int(o.max_evaluations * o.global_share) : o.max_evaluations;
+  optim::MinimizeResult global;
+  const std::string global_done = out_dir + "/global_stage.json";
+  stage_name = "global";
+  if (!(resume && loadStage(global_done, global))) {
+    const std::string checkpoint = out_dir + "/checkpoint_global.json";
+    const bool resume_stage = resume && std::filesystem::exists(checkpoint);
+    if (o.algorithm == "cmaes") {
+      optim::CmaesOptions c;
+      c.population = o.population;
+      c.initial_step = o.initial_step;
+      c.seed = o.seed;
+      c.max_evaluations = global_budget;
+      c.threads = o.threads;
+      c.checkpoint_path = checkpoint;
+      c.resume = resume_stage;
+      c.tolerance_f = 1e-3;  // yd: a generation within a thousandth of a yard has converged
+      c.tolerance_x = 1e-5;
+      global = optim::minimizeCmaes(f, x0, space.box(), c, report);
+    } else {
+      optim::GeneticOptions g;
+      g.population = o.population;
+      g.mutation_scale = o.initial_step;
+      g.seed = o.seed;
+      g.max_evaluations = global_budget;
+      g.threads = o.threads;
+      g.checkpoint_path = checkpoint;
+      g.resume = resume_stage;
+      global = optim::minimizeGenetic(f, x0, space.box(), g, report);
+    }
+    writeFileAtomically(global_done, stageJson(global).dump() + "\n");
+  }
+  evaluations_before = global.evaluations;
+
+  // Local stage: pattern search in the thesis's box around the global best.
+  optim::MinimizeResult local;
+  std::vector<double> x_best = space.repair(global.x_best);
+  double f_best = global.f_best;
+  if (o.local_stage && o.max_evaluations - global.evaluations > 2 * int(space.size())) {
+    const std::string local_done = out_dir + "/local_stage.json";
+    stage_name = "local";
+    if (!(resume && loadStage(local_done, local))) {
+      const std::string checkpoint = out_dir + "/checkpoint_local.json";
+      optim::PatternSearchOptions ps;
+      ps.initial_mesh = o.local_initial_mesh;
+      ps.minimum_mesh = o.local_minimum_mesh;
+      ps.max_evaluations = o.max_evaluations - global.evaluations;
+      ps.threads = o.threads;
+      ps.checkpoint_path = checkpoint;
+      ps.resume = resume && std::filesystem::exists(checkpoint);
+      local = optim::minimizePatternSearch(
+          f, x_best, space.localBox(x_best, o.local_time_halfwidth_s, o.local_ratio_halfwidth), ps,
+          report);
+      writeFileAtomically(local_done, stageJson(local).dump() + "\n");
+    }
+    if (local.f_best <= f_best) {
+      x_best = space.repair(local.x_best);
+      f_best = local.f_best;
+    }
+  }
+
+  OptimizeOutcome out;
+  out.x_best = x_best;
+  out.schedule = space.toSchedule(x_best);
+  out.best = cost.evaluate(x_best, 0);  // the details of the best swing (deterministic re-run)
+  out.cost = out.best.cost;
+  out.global_evaluations = global.evaluations;
+  out.evaluations = global.evaluations + local.evaluations;
+  out.global_stop = global.stop_reason;
+  out.local_stop = local.stop_reason;
+  // Evaluations to convergence: the first at which the running best came
+  // within 1 yd of the final best.
+  {
+    double running = 1e300;
+    int n = 0;
+    for (const auto* r : {&global, &local})
+      for (const auto& e : r->history) {
+        ++n;
+        running = std::min(running, e.f);
+        if (out.evaluations_to_within_1yd == 0 && running <= f_best + 1.0) out.evaluations_to_within_1yd = n;
+      }
+  }
+  out.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+
+  writeFileAtomically(out_dir + "/history.csv",
+                      historyCsv(space, details, {{"global", &global}, {"local", &local}}));
+  writeFileAtomically(out_dir + "/results.json", optimizeResultsJson(setup, o, out));
+  char header[512];
+  std::snprintf(header, sizeof header,
+                "Optimised activation schedule (golfdrive optimize, seed %llu, %d evaluations, "
+                "%s + %s): cost %.2f, %s,\n# clubhead %.1f mph, carry %.1f yd, offline %.1f yd.",
+                o.seed, out.evaluations, o.algorithm.c_str(),
+                o.local_stage ? "pattern search" : "no local stage", out.cost,
+                costLevelName(out.best.level), units::mpsToMph(out.best.delivery.clubhead_speed_mps),
+                out.best.carry_yd, out.best.offline_yd);
+  writeFileAtomically(out_dir + "/schedule.yaml", scheduleYaml(out.schedule, header));
+  return out;
+}
+
+std::string scheduleYaml(const golfer::ActivationSchedule& s, const std::string& header_comment) {
+  const ScheduleSpace space;
+  const std::vector<double> x = space.toVector(s);
+  std::string out;
+  std::istringstream lines(header_comment);
+  for (std::string line; std::getline(lines, line);)
+    out += (line.rfind("#", 0) == 0 ? "" : "# ") + line + "\n";
+  char buf[96];
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%s: %.6f\n", space.variables()[i].name.c_str(), x[i]);
+    out += buf;
+  }
+  return out;
+}
+
+std::string optimizeResultsJson(const SwingOptimizationSetup& setup, const OptimizeOptions& o,
+                                const OptimizeOutcome& out) {
+  const SwingEvaluation& b = out.best;
+  nlohmann::json j;
+  j["golfdrive_version"] = versionString();
+  j["task"] = "optimize";
+  j["seed"] = o.seed;
+  j["threads"] = o.threads;
+  j["algorithm"] = o.algorithm + (o.local_stage ? "+pattern_search" : "");
+  j["swing_integrator"] = {{"method", setup.swing.integrator}, {"accuracy", setup.swing.accuracy},
+                           {"loop_tolerance_m", setup.swing.constraint_tolerance}};
+  j["cost"] = out.cost;
+  j["cost_level"] = costLevelName(b.level);
+  j["feasible"] = b.level == CostLevel::Feasible;
+  j["evaluations"] = out.evaluations;
+  j["global_evaluations"] = out.global_evaluations;
+  j["evaluations_to_within_1yd"] = out.evaluations_to_within_1yd;
+  j["global_stop_reason"] = out.global_stop;
+  j["local_stop_reason"] = out.local_stop;
+  const DeliveryNumbers& d = b.delivery;
+  j["clubhead_speed_mph"] = units::mpsToMph(d.clubhead_speed_mps);
+  j["attack_angle_deg"] = units::radToDeg(d.attack_angle_rad);
+  j["club_path_deg"] = units::radToDeg(d.path_rad);
+  j["face_angle_deg"] = units::radToDeg(d.face_angle_rad);
+  j["dynamic_loft_deg"] = units::radToDeg(d.dynamic_loft_rad);
+  j["toe_mm"] = units::mToMm(b.impact.toe_m);
+  j["up_mm"] = units::mToMm(b.impact.up_m);
+  addLaunchKeys(j, b.impact.launch);
+  addFlightKeys(j, b.flight);
+  j["smash_factor"] = d.clubhead_speed_mps > 0 ? b.impact.launch.ball_speed_mps / d.clubhead_speed_mps : 0.0;
+  j["impact_time_s"] = b.impact_time_s;
+  j["ball_position_m"] = {b.p_GBallCentre_m.x, b.p_GBallCentre_m.y, b.p_GBallCentre_m.z};
+  j["tee_height_in"] = units::mToIn(b.tee_height_m);
+  j["peak_clubhead_speed_mph"] = units::mpsToMph(b.peak_clubhead_speed_mps);
+  j["max_constraint_error_m"] = b.max_loop_error_m;
+  j["simulated_time_s"] = b.simulated_time_s;
+  j["wall_time_s"] = out.wall_s;
+  j["best_swing_wall_s"] = b.wall_s;
+  nlohmann::json feas;
+  nlohmann::json rom = nlohmann::json::object();
+  for (int c = 0; c < golfer::kNumCoords; ++c)
+    if (b.rom_excess[std::size_t(c)] > 0)
+      rom[std::string(golfer::jointTable()[std::size_t(c)].name) + "_" +
+          golfer::jointTable()[std::size_t(c)].unit] = b.rom_excess[std::size_t(c)];
+  feas["rom_excess"] = rom;
+  feas["intersecting_pairs"] = b.intersecting_pairs;
+  feas["intersection_time_s"] = b.intersection_time_s;
+  feas["max_ground_penetration_m"] = b.max_ground_penetration_m;
+  feas["min_window_distance_m"] = b.min_window_distance_m;
+  feas["window_points"] = b.window_points;
+  j["feasibility"] = feas;
+  nlohmann::json sched;
+  const ScheduleSpace space;
+  const auto x = space.toVector(out.schedule);
+  for (std::size_t i = 0; i < x.size(); ++i) sched[space.variables()[i].name] = x[i];
+  j["schedule"] = sched;
+  return j.dump(2) + "\n";
+}
+
+OptimizeProgressSink consoleProgress() {
+  const bool tty = isatty(fileno(stdout)) != 0;
+  auto last_log = std::make_shared<int>(0);
+  return [tty, last_log](const OptimizeProgress& p) {
+    const double frac = p.max_evaluations > 0 ? double(p.evaluations) / p.max_evaluations : 0.0;
+    const double eta = frac > 0 ? p.elapsed_s * (1.0 - frac) / frac : 0.0;
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "%-6s %6d/%d evals  best %9.2f (%s)  carry %5.1f yd  offline %5.1f yd  "
+                  "clubhead %5.1f mph  %4.0f s  ETA %4.0f s",
+                  p.stage.c_str(), p.evaluations, p.max_evaluations, p.best_cost,
+                  costLevelName(p.best.level), p.best.carry_yd, p.best.offline_yd,
+                  units::mpsToMph(p.best.delivery.clubhead_speed_mps), p.elapsed_s, eta);
+    if (tty) {
+      const int width = 20, filled = int(frac * width + 0.5);
+      std::printf("\r[%s%s] %s", std::string(std::size_t(std::min(filled, width)), '#').c_str(),
+                  std::string(std::size_t(width - std::min(filled, width)), '.').c_str(), line);
+      std::fflush(stdout);
+    } else if (p.evaluations - *last_log >= 200 || p.evaluations >= p.max_evaluations) {
+      *last_log = p.evaluations;
+      std::printf("%s\n", line);
+      std::fflush(stdout);
+    }
+  };
+}
+
+}  // namespace golfdrive::scenarios

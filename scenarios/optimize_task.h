@@ -1,0 +1,90 @@
+#pragma once
+/// @file
+/// The swing optimisation task (thesis Sec. 3.5.4): a global derivative-free
+/// stage over Table 3.4's box, then a local pattern search in the box best
+/// ± 75 ms (timings) and ± 0.1 (ratios), each evaluation one swing
+/// (swing_cost.h) on a pool of worker threads with one golfer system each.
+/// Checkpoints after every generation plus an evaluation journal (optim.h)
+/// let a killed run resume without losing evaluations; the same seed and
+/// thread count give the same answer (and, as optim's minimisers draw all
+/// candidates before evaluating them, any thread count does).
+///
+/// Writes DIR/results.json (the full drive's keys for the best swing's
+/// imposed impact, plus schedule, evaluations, cost), DIR/history.csv (one
+/// row per evaluation) and DIR/schedule.yaml (loadScheduleFile's format).
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "scenarios/swing_cost.h"
+#include "scenarios/yaml_reader.h"
+
+namespace golfdrive::scenarios {
+
+struct OptimizeOptions {
+  std::string algorithm = "cmaes";  ///< global stage: "cmaes" or "ga"
+  bool local_stage = true;          ///< pattern search after the global stage
+  int max_evaluations = 4000;       ///< whole run (both stages)
+  double global_share = 0.75;       ///< of max_evaluations for the global stage
+  unsigned long long seed = 1;
+  int threads = 1;
+  int population = 0;               ///< 0: the algorithm's default
+  double initial_step = 0.15;       ///< CMA-ES σ0 / GA mutation, fraction of each range
+  double local_time_halfwidth_s = 0.075;  ///< Sec. 3.5.4
+  double local_ratio_halfwidth = 0.1;     ///< Sec. 3.5.4
+  double local_initial_mesh = 0.1;  ///< pattern search's first poll, fraction of the local box
+  double local_minimum_mesh = 1e-3; ///< ≈ 0.15 ms on the ± 75 ms box
+};
+
+/// Reads a scenario's `optimize:` section: algorithm (cmaes | ga),
+/// local_stage, max_evals, global_share, seed, threads, population,
+/// initial_step, local_time_halfwidth_ms, local_ratio_halfwidth,
+/// optimize_tee_height (bool), tee_height_min_in,
+/// tee_height_max_in (ball bottom above the ground). `space` receives the
+/// extra variables. Unknown keys are an InputError (YamlMap::finish).
+OptimizeOptions readOptimizeOptions(const YamlMap& optimize_section, ScheduleSpaceOptions& space);
+
+/// A progress report after each generation or poll.
+struct OptimizeProgress {
+  std::string stage;      ///< "global" or "local"
+  int evaluations = 0;    ///< whole run so far
+  int max_evaluations = 0;
+  double best_cost = 0;
+  SwingEvaluation best;   ///< details of the best point so far
+  double elapsed_s = 0;
+};
+using OptimizeProgressSink = std::function<void(const OptimizeProgress&)>;
+
+struct OptimizeOutcome {
+  std::vector<double> x_best;        ///< repaired
+  golfer::ActivationSchedule schedule;
+  SwingEvaluation best;              ///< re-evaluated at x_best
+  double cost = 0;
+  int evaluations = 0;               ///< both stages
+  int global_evaluations = 0;
+  std::string global_stop, local_stop;
+  double wall_s = 0;
+  /// Evaluations until the best cost came within 1 yd of its final value.
+  int evaluations_to_within_1yd = 0;
+};
+
+/// Runs both stages, writing checkpoints into out_dir (created). With
+/// `resume`, a finished stage is skipped and an unfinished one continues
+/// from its checkpoint. Writes the three result files at the end.
+OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const OptimizeOptions& options,
+                                const std::string& out_dir, bool resume,
+                                const OptimizeProgressSink& progress = {});
+
+/// The progress sink of the command line: a one-line bar redrawn in place
+/// when stdout is a terminal, plain log lines (every few generations)
+/// otherwise.
+OptimizeProgressSink consoleProgress();
+
+/// Results JSON of an optimised swing (the full drive's keys).
+std::string optimizeResultsJson(const SwingOptimizationSetup& setup, const OptimizeOptions& options,
+                                const OptimizeOutcome& outcome);
+/// Schedule file text (loadScheduleFile reads it back) with a comment header.
+std::string scheduleYaml(const golfer::ActivationSchedule& s, const std::string& header_comment);
+
+}  // namespace golfdrive::scenarios

@@ -1,0 +1,113 @@
+// The optimisation task: result files, history, schedule file round trip,
+// determinism for 1 and 2 threads and resumption of a killed run. Small
+// budgets: these check the machinery, not the optimum (the nominal run's
+// figures are in docs/optimize.md).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "scenarios/club_config.h"
+#include "scenarios/golfer_config.h"
+#include "scenarios/optimize_task.h"
+
+namespace golfdrive::scenarios {
+namespace {
+
+SwingOptimizationSetup setup() {
+  return nominalSetup(loadClubFile(std::string(GOLFDRIVE_SOURCE_DIR) + "/scenarios/clubs/A1.yaml").description);
+}
+
+std::string scratchDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "golfdrive_optimize_test" / name;
+  std::filesystem::remove_all(dir);
+  return dir.string();
+}
+
+OptimizeOptions tiny() {
+  OptimizeOptions o;
+  o.max_evaluations = 24;
+  o.population = 8;
+  o.local_stage = false;
+  o.threads = 2;
+  o.seed = 3;
+  return o;
+}
+
+int lines(const std::string& path) {
+  std::ifstream in(path);
+  int n = 0;
+  for (std::string l; std::getline(in, l);) ++n;
+  return n;
+}
+
+TEST(OptimizeTask, WritesResultsHistoryAndAReadableSchedule) {
+  const std::string dir = scratchDir("files");
+  const OptimizeOutcome out = runOptimization(setup(), tiny(), dir, false);
+  EXPECT_EQ(out.evaluations, 24);  // three generations of 8
+  EXPECT_EQ(lines(dir + "/history.csv"), 1 + out.evaluations);
+  std::ifstream in(dir + "/results.json");
+  const auto j = nlohmann::json::parse(in);
+  for (const char* key : {"clubhead_speed_mph", "attack_angle_deg", "club_path_deg", "face_angle_deg",
+                          "dynamic_loft_deg", "toe_mm", "up_mm", "ball_speed_mph", "launch_angle_deg",
+                          "launch_direction_deg", "backspin_rpm", "sidespin_rpm", "carry_yd",
+                          "offline_yd", "apex_yd", "max_constraint_error_m", "simulated_time_s",
+                          "wall_time_s", "schedule", "evaluations", "cost"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["evaluations"].get<int>(), out.evaluations);
+  EXPECT_DOUBLE_EQ(j["cost"].get<double>(), out.cost);
+  // The schedule file reads back (sequencing checked by the reader) to the best point.
+  const golfer::ActivationSchedule back = loadScheduleFile(dir + "/schedule.yaml");
+  EXPECT_NEAR(back.wrist_ds_on_s, out.schedule.wrist_ds_on_s, 1e-6);
+  EXPECT_NEAR(back.lead_ratio_ds, out.schedule.lead_ratio_ds, 1e-6);
+  // The best point's re-run (repaired: no repair penalty) costs no more than
+  // the best the optimiser saw.
+  double best_seen = 1e300;
+  std::ifstream h(dir + "/history.csv");
+  std::string line;
+  std::getline(h, line);
+  while (std::getline(h, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    for (int c = 0; c < 4; ++c) std::getline(ss, cell, ',');
+    best_seen = std::min(best_seen, std::stod(cell));
+  }
+  EXPECT_LE(out.cost, best_seen + 1e-6);  // history.csv rounds to 1e-6
+}
+
+TEST(SlowOptimizeTask, OneAndTwoThreadsGiveTheSameAnswer) {
+  OptimizeOptions o = tiny();
+  o.local_stage = true;
+  o.max_evaluations = 100;
+  o.global_share = 0.5;
+  o.threads = 1;
+  const OptimizeOutcome a = runOptimization(setup(), o, scratchDir("t1"), false);
+  o.threads = 2;
+  const OptimizeOutcome b = runOptimization(setup(), o, scratchDir("t2"), false);
+  EXPECT_EQ(a.x_best, b.x_best);
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.evaluations, b.evaluations);
+}
+
+TEST(SlowOptimizeTask, KilledRunResumesToTheSameAnswer) {
+  const OptimizeOptions o = tiny();
+  const OptimizeOutcome full = runOptimization(setup(), o, scratchDir("full"), false);
+  const std::string dir = scratchDir("killed");
+  int reports = 0;
+  EXPECT_THROW(runOptimization(setup(), o, dir, false,
+                               [&](const OptimizeProgress&) {
+                                 if (++reports == 2) throw std::runtime_error("killed");
+                               }),
+               std::runtime_error);
+  const OptimizeOutcome resumed = runOptimization(setup(), o, dir, true);
+  EXPECT_EQ(resumed.x_best, full.x_best);
+  EXPECT_EQ(resumed.cost, full.cost);
+  EXPECT_EQ(resumed.evaluations, full.evaluations);
+  EXPECT_EQ(lines(dir + "/history.csv"), 1 + full.evaluations);
+}
+
+}  // namespace
+}  // namespace golfdrive::scenarios

@@ -1,0 +1,121 @@
+// The optimisation's cost (thesis Sec. 3.5.1, 3.5.3) on real swings: the
+// formula, the feasible-beats-infeasible ordering, the repair penalty and
+// determinism across workers. One cost object (address solved once) serves
+// every test; each swing takes about 0.1 s.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/units.h"
+#include "scenarios/club_config.h"
+#include "scenarios/golfer_config.h"
+#include "scenarios/swing_cost.h"
+
+namespace golfdrive::scenarios {
+namespace {
+
+SwingCost& sharedCost() {
+  static SwingCost cost(
+      nominalSetup(loadClubFile(std::string(GOLFDRIVE_SOURCE_DIR) + "/scenarios/clubs/A1.yaml").description),
+      2);
+  return cost;
+}
+
+// The same setup with the range-of-motion branch off: what
+// scenarios/schedules/optimised_nominal.yaml was optimised for (its header:
+// no schedule found clears the joint ranges, docs/optimize.md).
+SwingOptimizationSetup diagnosticSetup() {
+  SwingOptimizationSetup s = nominalSetup(
+      loadClubFile(std::string(GOLFDRIVE_SOURCE_DIR) + "/scenarios/clubs/A1.yaml").description);
+  s.enforce_range_of_motion = false;
+  return s;
+}
+
+SwingCost& diagnosticCost() {
+  static SwingCost cost(diagnosticSetup(), 1);
+  return cost;
+}
+
+std::vector<double> optimisedNominal(const SwingCost& cost) {
+  return cost.space().toVector(
+      loadScheduleFile(std::string(GOLFDRIVE_SOURCE_DIR) + "/scenarios/schedules/optimised_nominal.yaml"));
+}
+
+TEST(SwingCost, IsEquation316InYards) {
+  EXPECT_DOUBLE_EQ(driveCost_yd(280.0, 0.0), -280.0);
+  // 15 yd offline (half a tour fairway) costs exactly one yard of carry.
+  EXPECT_DOUBLE_EQ(driveCost_yd(280.0, 15.0), -279.0);
+  EXPECT_DOUBLE_EQ(driveCost_yd(280.0, -30.0), -276.0);  // progressive, either side
+}
+
+TEST(SwingCost, LevelsLeaveNoOverlap) {
+  // Worst amounts each level admits (the caps in swing_cost.cpp) stay
+  // below the next level's base, so any feasible swing beats any
+  // infeasible one and a less severe failure beats a more severe one.
+  EXPECT_LT(kFeasibleCap, kWindowBase);
+  EXPECT_LT(kWindowBase + 1e3 * 8.0, kGroundBase);
+  EXPECT_LT(kGroundBase + 1e5 * 0.8, kIntersectionBase);
+  EXPECT_LT(kIntersectionBase + 1e4 * 50 + 1e4 * 10.0, kRomBase);
+  EXPECT_LT(kRomBase + 1e4 * golfer::kNumCoords + 1e4 * 50.0, kFailureCost);
+}
+
+// The optimised nominal schedule strikes the ball inside the window with a
+// swing free of segment intersections and ground contact; Table 4.4 (the
+// thesis's schedule for its own joint definitions) is infeasible in this
+// model (docs/golfer.md: 13 segment pairs intersect from 0.94 s). The
+// feasible swing must cost less.
+TEST(SwingCost, FeasibleSwingBeatsInfeasibleOne) {
+  SwingCost& cost = diagnosticCost();
+  const SwingEvaluation good = cost.evaluate(optimisedNominal(cost), 0);
+  const SwingEvaluation t44 = cost.evaluate(cost.space().toVector(golfer::ActivationSchedule{}), 0);
+  ASSERT_EQ(good.level, CostLevel::Feasible) << good.failure;
+  EXPECT_TRUE(good.struck);
+  EXPECT_GT(good.window_points, 0);
+  EXPECT_NE(t44.level, CostLevel::Feasible);
+  EXPECT_LT(good.cost, t44.cost);
+  // A feasible cost is Eq. 3.16 of its own carry and offline.
+  EXPECT_NEAR(good.cost, driveCost_yd(good.carry_yd, good.offline_yd), 1e-9);
+  // The imposed impact is a centre-face strike (within the impact model's
+  // ball-centre offset of 0.5 mm, impact.h) with the ball on its tee: its
+  // centre one radius above the 3.5 in tee height (localised to 1 µs, at
+  // 45 m/s under 0.1 mm).
+  EXPECT_LT(std::hypot(good.impact.toe_m, good.impact.up_m), 1e-3);
+  EXPECT_NEAR(good.p_GBallCentre_m.y, units::inToM(3.5) + cost.setup().ball.radius_m, 1e-4);
+  // Physical bounds of a driver strike: smash factor 1.3-1.55 (COR 0.83).
+  const double smash = good.impact.launch.ball_speed_mps / good.delivery.clubhead_speed_mps;
+  EXPECT_GT(smash, 1.3);
+  EXPECT_LT(smash, 1.55);
+}
+
+TEST(SwingCost, SameAnswerOnAnyWorkerAndAfterOtherSwings) {
+  SwingCost& cost = sharedCost();
+  const auto x = cost.space().toVector(golfer::ActivationSchedule{});
+  auto other = x;
+  other[std::size_t(cost.space().index("wrist_ds_on_s"))] += 0.03;
+  const SwingEvaluation a = cost.evaluate(x, 0);
+  cost.evaluate(other, 1);  // something else on worker 1
+  const SwingEvaluation b = cost.evaluate(x, 1);
+  const SwingEvaluation c = cost.evaluate(x, 0);
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.cost, c.cost);
+  EXPECT_EQ(a.rom_excess, b.rom_excess);
+  EXPECT_EQ(a.min_window_distance_m, c.min_window_distance_m);
+}
+
+TEST(SwingCost, OutOfOrderPointIsSimulatedRepairedAndPenalised) {
+  SwingCost& cost = sharedCost();
+  const ScheduleSpace& space = cost.space();
+  auto x = space.toVector(golfer::ActivationSchedule{});
+  const int on = space.index("pelvis_mfg_on_s"), off = space.index("pelvis_mfg_off_s");
+  x[off] = x[on] - 0.05;  // MFG off 50 ms before it is on
+  const auto repaired = space.repair(x);
+  const SwingEvaluation bad = cost.evaluate(x, 0);
+  const SwingEvaluation fixed = cost.evaluate(repaired, 0);
+  double d2 = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) d2 += (x[i] - repaired[i]) * (x[i] - repaired[i]);
+  EXPECT_NEAR(d2, 2 * 0.025 * 0.025, 1e-15);
+  EXPECT_DOUBLE_EQ(bad.cost, fixed.cost + kRepairWeight * d2 * (1.0 + std::fabs(fixed.cost)));
+}
+
+}  // namespace
+}  // namespace golfdrive::scenarios
