@@ -105,6 +105,10 @@ void build(GolferSystem& golfer, GolferSystem::Impl& g, const shaft::ClubModel& 
   g.system.realize(g.state, SimTK::Stage::Position);
   // The address solve closes the loop to its tolerance; tighten to round-off.
   if (g.settings.close_loop) g.system.project(g.state, 1e-13);
+  // A flexible shaft starts at its static droop under gravity, not
+  // undeformed: released straight it would ring at its first bending
+  // frequency through the backswing (docs/shaft.md). No-op when rigid.
+  shaft::settleShaftAtRest(g.club, g.state);
   g.system.realize(g.state, SimTK::Stage::Acceleration);
 }
 

@@ -138,6 +138,7 @@ DriveResult simulateDrive(const DriveSetup& setup, const DriveRig& rig,
   ShaftSampler shaft(system, setup.club.head);
   const auto on_step = [&](const golfer::GolferSystem& g, const SimTK::State& s) {
     monitor.observe(g, s);
+    shaft.observeStep(s);
     return false;
   };
   const auto on_sample = [&](const golfer::GolferSystem& g, const SimTK::State& s) {
@@ -149,6 +150,7 @@ DriveResult simulateDrive(const DriveSetup& setup, const DriveRig& rig,
   r.swing = golfer::simulateSwing(system, on_step, on_sample);
   shaft.appendColumns(r.swing);
   r.feasibility = monitor.report();
+  r.shaft_range = shaft.worstRange();
   r.simulated_time_s = r.swing.stopped_at_s >= 0 ? r.swing.stopped_at_s : setup.swing.duration_s;
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;

@@ -91,6 +91,9 @@ struct DriveResult {
   bool flown = false;
   ballflight::FlightResult flight;
   shaft::ShaftDeflection shaft_at_impact;  ///< thesis Sec. 4.1.5 (zero for a rigid club)
+  /// The largest tip deflection and slope of the swing, and whether the
+  /// modal element stayed within its valid range throughout.
+  shaft::ShaftRange shaft_range;
   double simulated_time_s = 0.0;     ///< where the swing ended
   double wall_s = 0.0;
 };

@@ -51,14 +51,21 @@ class ShaftSampler {
 public:
   ShaftSampler(const golfer::GolferSystem& g, const impact::Clubhead& head);
   void sample(const SimTK::State& s);
-  /// Adds shaft_lead_mm, shaft_toe_down_mm, shaft_twist_deg to the rows.
+  /// Every integrator step: the element's valid range (shaft.h).
+  void observeStep(const SimTK::State& s);
+  /// Adds shaft_lead_mm, shaft_toe_down_mm, shaft_twist_deg and
+  /// shaft_within_valid_range (1/0) to the rows.
   void appendColumns(golfer::SwingResult& swing) const;
+  /// The largest tip slope and deflection seen, and whether both stayed in range.
+  const shaft::ShaftRange& worstRange() const { return m_worst; }
 
 private:
   const golfer::GolferSystem& m_golfer;
   shaft::ClubGeometry m_geometry;
   SimTK::Vec3 m_p_HTip;
   std::vector<shaft::ShaftDeflection> m_samples;
+  std::vector<bool> m_in_range;
+  shaft::ShaftRange m_worst;
 };
 
 }  // namespace golfdrive::scenarios

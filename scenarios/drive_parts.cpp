@@ -2,6 +2,8 @@
 // impulse on the club, the shaft-deflection sampler (drive_internal.h).
 #include <Simbody.h>
 
+#include <algorithm>
+
 #include "core/units.h"
 #include "scenarios/drive_internal.h"
 
@@ -56,19 +58,31 @@ void applyImpulseToHead(const golfer::GolferSystem& g, SimTK::State& s,
 ShaftSampler::ShaftSampler(const golfer::GolferSystem& g, const impact::Clubhead& head)
     : m_golfer(g), m_geometry(g.clubModel().geometry()), m_p_HTip(shaft::toSimTK(head.p_HShaftTip_InH)) {}
 
+void ShaftSampler::observeStep(const SimTK::State& s) {
+  const shaft::ShaftRange r = shaft::shaftRange(m_golfer.club(), s);
+  m_worst.tip_deflection_m = std::max(m_worst.tip_deflection_m, r.tip_deflection_m);
+  m_worst.bending_slope_rad = std::max(m_worst.bending_slope_rad, r.bending_slope_rad);
+  m_worst.within_valid_range = m_worst.within_valid_range && r.within_valid_range;
+}
+
 void ShaftSampler::sample(const SimTK::State& s) {
   m_samples.push_back(shaft::shaftDeflection(m_golfer.club(), m_geometry, m_p_HTip, s));
+  const bool in_range = shaft::shaftRange(m_golfer.club(), s).within_valid_range;
+  m_in_range.push_back(in_range);
+  m_worst.within_valid_range = m_worst.within_valid_range && in_range;
 }
 
 void ShaftSampler::appendColumns(golfer::SwingResult& swing) const {
   if (swing.columns.empty()) return;  // the swing kept no samples
   if (swing.rows.size() != m_samples.size())
     throw std::logic_error("shaft samples and swing rows are out of step");
-  swing.columns.insert(swing.columns.end(), {"shaft_lead_mm", "shaft_toe_down_mm", "shaft_twist_deg"});
+  swing.columns.insert(swing.columns.end(), {"shaft_lead_mm", "shaft_toe_down_mm", "shaft_twist_deg",
+                                             "shaft_within_valid_range"});
   for (size_t i = 0; i < m_samples.size(); ++i) {
     const shaft::ShaftDeflection& d = m_samples[i];
     swing.rows[i].insert(swing.rows[i].end(), {units::mToMm(d.lead_m), units::mToMm(d.toe_down_m),
-                                               units::radToDeg(d.twist_rad)});
+                                               units::radToDeg(d.twist_rad),
+                                               m_in_range[i] ? 1.0 : 0.0});
   }
 }
 

@@ -134,6 +134,9 @@ json driveResultsJson(const Scenario& s, const DriveRig& rig, const DriveResult&
                  {"shaft_toe_down_mm", units::mToMm(r.shaft_at_impact.toe_down_m)},
                  {"shaft_twist_deg", units::radToDeg(r.shaft_at_impact.twist_rad)}};
   j["feasibility"] = feasibilityJson(r.feasibility);
+  j["shaft"] = {{"within_valid_range", r.shaft_range.within_valid_range},
+                {"max_tip_deflection_mm", units::mToMm(r.shaft_range.tip_deflection_m)},
+                {"max_bending_slope_deg", units::radToDeg(r.shaft_range.bending_slope_rad)}};
   j["ball_centre_m"] = {rig.p_GBallCentre_m.x, rig.p_GBallCentre_m.y, rig.p_GBallCentre_m.z};
   j["tee_length_in"] = units::mToIn(d.tee.length_m);
   j["club"] = {{"name", d.club_name}, {"model", d.club_model},
@@ -209,6 +212,11 @@ DriveResult runDriveScenario(const Scenario& s, const std::string& out_dir) {
     writeDrivePlots(path("plots"), r.swing.columns, r.swing.rows, r.flight.trajectory,
                     r.impact_found ? r.impact_time_s : std::nan(""));
   printDriveSummary(std::cout, r);
+  if (!r.shaft_range.within_valid_range)
+    std::cout << "Warning  the shaft left the modal element's valid range (tip slope up to "
+              << units::radToDeg(r.shaft_range.bending_slope_rad) << " deg, deflection up to "
+              << units::mToMm(r.shaft_range.tip_deflection_m)
+              << " mm): its deflections are outside the linear shapes' accuracy\n";
   std::cout << "Run      " << r.swing.steps << " swing steps, loop error "
             << r.swing.max_loop_error_m << " m, " << r.wall_s << " s wall\nResults  " << out_dir
             << "/ (results.json" << (d.outputs.swing_csv ? ", swing.csv" : "")

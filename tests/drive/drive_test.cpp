@@ -182,11 +182,12 @@ TEST(Miss, TheTable44SwingMissesAndSaysSo) {
   EXPECT_FALSE(r.flown);
   EXPECT_GT(r.feasibility.min_window_distance_m, 0.3);
   ASSERT_FALSE(r.swing.rows.empty());
-  // Every swing row carries the three shaft columns (zeros for a rigid club).
-  EXPECT_EQ(r.swing.columns.back(), "shaft_twist_deg");
+  // Every swing row carries the shaft columns (zero deflection for a rigid club).
+  EXPECT_EQ(r.swing.columns.back(), "shaft_within_valid_range");
+  EXPECT_TRUE(r.shaft_range.within_valid_range);  // a rigid club always is
   EXPECT_EQ(r.swing.rows.front().size(), r.swing.columns.size());
   // (within round-off of the undeformed club's own geometry)
-  EXPECT_NEAR(r.swing.rows.back()[r.swing.columns.size() - 2], 0.0, 1e-9);
+  EXPECT_NEAR(r.swing.rows.back()[r.swing.columns.size() - 3], 0.0, 1e-9);
 }
 
 }  // namespace
