@@ -331,6 +331,8 @@ std::string optimizeResultsJson(const SwingOptimizationSetup& setup, const Optim
                            {"loop_tolerance_m", setup.swing.constraint_tolerance}};
   j["cost"] = out.cost;
   j["cost_level"] = costLevelName(b.level);
+  // false only for the diagnostic --ignore-range-of-motion (not the thesis's cost).
+  j["range_of_motion_enforced"] = setup.enforce_range_of_motion;
   j["feasible"] = b.level == CostLevel::Feasible;
   j["evaluations"] = out.evaluations;
   j["global_evaluations"] = out.global_evaluations;
