@@ -5,10 +5,10 @@
 set(EMBEDDED_NOMINAL ${CMAKE_BINARY_DIR}/generated/embedded_nominal_scenario.cpp)
 add_custom_command(
   OUTPUT ${EMBEDDED_NOMINAL}
-  COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/nominal_launch.yaml
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/nominal_drive.yaml
           -DOUTPUT=${EMBEDDED_NOMINAL} -DSYMBOL=kEmbeddedNominalScenario
           -P ${CMAKE_SOURCE_DIR}/cmake/Embed.cmake
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/nominal_launch.yaml ${CMAKE_SOURCE_DIR}/cmake/Embed.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/nominal_drive.yaml ${CMAKE_SOURCE_DIR}/cmake/Embed.cmake
   COMMENT "Embedding the default scenario")
 
 file(GLOB scenario_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

@@ -87,3 +87,40 @@ void ShaftSampler::appendColumns(golfer::SwingResult& swing) const {
 }
 
 }  // namespace golfdrive::scenarios
+
+namespace golfdrive::scenarios {
+
+std::vector<WindowPoint> findWindowPoints(const DriveSetup& setup, const DriveRig& rig) {
+  const golfer::BallWindow window = ballWindow(setup, rig);
+  const impact::Clubhead head = setup.club.head;
+  const double r = setup.flight.ball.radius_m();
+  std::vector<WindowPoint> points;
+  golfer::SwingEvent crossing;
+  crossing.name = "ball window plane";
+  crossing.direction = golfer::SwingEvent::Direction::Both;
+  crossing.earliest_s = downswingStart_s(setup.schedule);
+  crossing.witness = [&](const golfer::GolferSystem& g, const SimTK::State& s) {
+    return g.faceCentre(s).y - window.ball_centre_height_m;
+  };
+  crossing.on_event = [&](const golfer::GolferSystem& g, SimTK::State& s) {
+    const Vec3 p = g.faceCentre(s);
+    if (!window.contains_xz(p)) return false;
+    WindowPoint w;
+    w.time_s = s.getTime();
+    w.p_GFaceCentre_m = p;
+    w.v_GFaceCentre_mps = g.faceVelocity(s);
+    w.n_face_InG = impact::faceCentreNormal(head, g.headRotation(s));
+    const Vec3 ball = p + w.n_face_InG * r;
+    w.ball_x_offset_m = ball.x - rig.p_GBallCentre_m.x + setup.tee.ball_x_offset_m;
+    w.ball_z_offset_m = ball.z - rig.p_GBallCentre_m.z + setup.tee.ball_z_offset_m;
+    w.ball_height_error_m = ball.y - window.ball_centre_height_m;
+    points.push_back(w);
+    return false;
+  };
+  golfer::SwingSettings quiet = setup.swing;
+  quiet.sample_interval_s = -1;
+  golfer::simulateSwing(setup.golfer, *rig.club, rig.pose, setup.schedule, quiet, {}, {crossing});
+  return points;
+}
+
+}  // namespace golfdrive::scenarios

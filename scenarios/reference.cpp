@@ -8,6 +8,7 @@
 #include <map>
 
 #include "core/units.h"
+#include "scenarios/scenario.h"
 
 namespace golfdrive::scenarios {
 namespace {
@@ -140,11 +141,21 @@ std::vector<std::string> referenceScenarios(const std::string& dir) {
   for (const auto& entry : std::filesystem::directory_iterator(dir))
     if (entry.path().extension() == ".yaml") files.push_back(entry.path().string());
   std::sort(files.begin(), files.end());
+  files.push_back((std::filesystem::path(dir) / kEmbeddedReference).string());
   return files;
+}
+
+Scenario loadReferenceScenario(const std::string& path) {
+  if (path.size() >= std::string(kEmbeddedReference).size() &&
+      path.compare(path.size() - std::string(kEmbeddedReference).size(), std::string::npos,
+                   kEmbeddedReference) == 0)
+    return embeddedDefaultScenario();
+  return loadScenarioFile(path);
 }
 
 std::string expectedPathFor(const std::string& scenario_path) {
   std::filesystem::path p(scenario_path);
+  if (p.parent_path().filename() == "<embedded>") p = p.parent_path().parent_path() / p.filename();
   return (p.parent_path() / (p.stem().string() + ".expected.json")).string();
 }
 

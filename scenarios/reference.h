@@ -35,8 +35,14 @@ std::vector<ReferenceDifference> compareReference(const nlohmann::json& expected
 /// The tolerance of a key or series column, with the reason in the source.
 double referenceTolerance(const std::string& name);
 
-/// The reference scenarios of a folder: every *.yaml, sorted by name.
+/// The reference scenarios of a folder: every *.yaml, sorted by name, then
+/// kEmbeddedReference, which stands for the embedded nominal drive (the
+/// README's first command) with its record in <dir>/nominal_drive.expected.json.
 std::vector<std::string> referenceScenarios(const std::string& dir);
+inline constexpr const char* kEmbeddedReference = "<embedded>/nominal_drive.yaml";
+/// Loads a reference scenario named by referenceScenarios().
+struct Scenario;
+Scenario loadReferenceScenario(const std::string& path);
 /// `<dir>/<name>.expected.json` for `<dir>/<name>.yaml`.
 std::string expectedPathFor(const std::string& scenario_path);
 

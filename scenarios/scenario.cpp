@@ -12,7 +12,7 @@
 
 namespace golfdrive::scenarios {
 
-// Generated at build time from scenarios/nominal_launch.yaml (cmake/Embed.cmake).
+// Generated at build time from scenarios/nominal_drive.yaml (cmake/Embed.cmake).
 extern const char* const kEmbeddedNominalScenario;
 extern const char* const kEmbeddedNominalScenarioName;
 

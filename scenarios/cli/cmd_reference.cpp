@@ -45,7 +45,7 @@ int report(const std::string& name, const std::vector<scenarios::ReferenceDiffer
 int runReferences(const std::string& dir, bool update) {
   int failures = 0;
   for (const std::string& path : scenarios::referenceScenarios(dir)) {
-    const scenarios::Scenario s = scenarios::loadScenarioFile(path);
+    const scenarios::Scenario s = scenarios::loadReferenceScenario(path);
     if (s.task != "simulate") throw InputError(path + ": key 'task': a reference must be a simulate scenario");
     scenarios::DriveSetup setup = s.drive;
     setup.outputs = {false, false, false, false};

@@ -22,7 +22,7 @@ nlohmann::json load(const std::string& path) {
 
 TEST(ReferenceSwings, EveryScenarioHasARecord) {
   const auto files = referenceScenarios(kDir);
-  ASSERT_GE(files.size(), 2u);
+  ASSERT_GE(files.size(), 3u);  // two swings in files and the embedded nominal drive
   for (const auto& f : files) {
     std::ifstream in(expectedPathFor(f));
     EXPECT_TRUE(in) << f << " has no stored record: run golfdrive reference --update";
@@ -32,7 +32,7 @@ TEST(ReferenceSwings, EveryScenarioHasARecord) {
 TEST(ReferenceSwings, MatchTheirRecords) {
   for (const std::string& path : referenceScenarios(kDir)) {
     SCOPED_TRACE(path);
-    const Scenario s = loadScenarioFile(path);
+    const Scenario s = loadReferenceScenario(path);
     ASSERT_EQ(s.task, "simulate");
     const DriveResult r = simulateDrive(s.drive, prepareDrive(s.drive));
     const nlohmann::json actual = referenceRecord(r);

@@ -98,7 +98,11 @@ TEST(YamlErrors, WeatherBlockGivesDensity) {
 }
 
 TEST(YamlErrors, EmbeddedDefaultIsValid) {
+  // The nominal drive: self-contained (no file references), task simulate,
+  // driver A1's 45.75 in on a 4 in tee.
   const Scenario s = embeddedDefaultScenario();
-  EXPECT_EQ(s.name, "nominal_launch");
-  EXPECT_NEAR(s.launch.backspin_radps, 2110 * 2 * 3.14159265358979 / 60, 1e-6);
+  EXPECT_EQ(s.name, "nominal_drive");
+  EXPECT_EQ(s.task, "simulate");
+  EXPECT_NEAR(s.drive.club.length_m, 45.75 * 0.0254, 1e-12);
+  EXPECT_NEAR(s.drive.tee.length_m, 4 * 0.0254, 1e-12);
 }

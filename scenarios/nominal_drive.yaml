@@ -1,0 +1,105 @@
+# The nominal drive: the README's first command runs this scenario (it is
+# compiled into golfdrive). The thesis's default golfer (Sec. 3.1.1) swings
+# driver A1 (Table 4.2, here as one rigid body) at a ball on a 4 in tee, in
+# still air at sea level. Everything is inline so the embedded copy needs
+# no other file.
+#
+# Schedule provenance: a short search, not the optimised schedule of issue
+# "optimal control": golfdrive optimize (CMA-ES then pattern search, seed 1,
+# 1463 evaluations, rigid club, Sec. 3.5 cost with the range-of-motion
+# branch switched off) found this as its best struck swing. The tee offsets
+# put the ball where this swing's face centre passes the thesis's ball
+# window (Sec. 3.5.3), as `golfdrive window` reports:
+#   t = 1.0370 s, clubhead 60.4 mph: ball_x_offset_mm 388.9, ball_z_offset_mm -139.0
+# (the ball sits at its tee height, 7.9 mm below a centre-face strike there).
+name: nominal_drive
+description: Default golfer, driver A1 (rigid), 4 in tee; schedule from a short documented search
+task: simulate
+seed: 1
+golfer:
+  height_cm: 174
+  mass_kg: 73
+  head_neck_on_torso: true
+  torso_forward_tilt_deg: 35
+  torso_side_tilt_deg: 10
+  pelvis_stiffness_N_per_m: 3000
+  pelvis_damping_Ns_per_m: 800
+  pelvis_force_N: 600
+  address:
+    elbow_target_deg: -20
+    max_shoulder_adjust_mm: 30
+    pelvis_height_min: 0.40
+    pelvis_height_max: 0.55
+club:
+  name: thesis driver A1 (representative), rigid
+  model: rigid
+  length_in: 45.75                 # Table 4.2
+  grip_mass_g: 50
+  grip_length_in: 10.5
+  butt_counterweight_g: 8          # thesis Sec. 4.1.3
+  shaft:
+    length_in: 46.0
+    butt_trim_in: 0
+    mass_per_length_gpm: [63.0, -16.0, 0, 0]
+    ei_nm2: [88.0, -90.0, 26.0, 0]
+    gj_nm2: [40.0, -22.0, 0, 0]
+    outer_diameter_mm: [15.5, -5.6, 0, 0]
+    bending_damping_ratio: 0.02
+    torsion_damping_ratio: 0.02
+  head:
+    name: driver A head, 10.5 deg (representative)
+    loft_deg: 10.5                 # Table 4.2
+    mass_g: 204.35                 # chosen for swingweight D3
+schedule:
+  pelvis_bs_off_s: 0.587059
+  pelvis_ds_off_s: 1.076900
+  torso_bs_off_s: 0.765043
+  torso_ds_off_s: 1.076244
+  shoulder_bs_off_s: 0.610926
+  shoulder_ds_on_s: 0.951545
+  shoulder_ds_off_s: 0.984071
+  elbow_bs_on_s: 0.287817
+  elbow_bs_off_s: 0.292093
+  elbow_ds_on_s: 0.679771
+  elbow_ds_off_s: 1.003723
+  forearm_bs_on_s: 0.043101
+  forearm_bs_off_s: 0.552821
+  forearm_ds_on_s: 1.017712
+  forearm_ds_off_s: 1.079020
+  wrist_bs_on_s: 0.063769
+  wrist_bs_off_s: 0.480476
+  wrist_ds_on_s: 0.876631
+  wrist_ds_off_s: 1.318822
+  lead_ratio_bs: 1.094437
+  lead_ratio_ds: 0.755798
+  trail_ratio_bs: 0.790350
+  trail_ratio_ds: 0.999940
+  pelvis_mfg_on_s: 0.871653
+  pelvis_mfg_off_s: 1.133125
+schedule_provenance: short search (golfdrive optimize, CMA-ES + pattern search, seed 1, 1463 evaluations, range-of-motion branch off); not the optimised nominal
+tee:
+  length_in: 4
+  ball_x_offset_mm: 388.9
+  ball_z_offset_mm: -139.0
+impact:
+  model: petersen_mcphee_adjusted
+swing:
+  duration_s: 1.2
+  integrator: rk_merson
+  accuracy: 1.0e-4
+  loop_tolerance_m: 1.0e-7
+  sample_interval_ms: 2
+  stop_at_impact: false
+weather:
+  air_density_kgm3: 1.225
+  wind_mps: [0, 0, 0]
+flight:
+  aero_model: thesis
+  relative_tolerance: 1.0e-7
+  absolute_tolerance: 1.0e-7
+  sample_interval_s: 0.01
+outputs:
+  swing_csv: true
+  flight_csv: true
+  replay: true
+  plots: true
