@@ -295,6 +295,7 @@ struct MeasuredSwing {
   std::vector<double> time_s;
   std::vector<ShaftDeflection> deflection;
   double impact_time_s = 0.0;
+  bool has_twist = true;  ///< false: the record carries no twist (twist_rad ignored)
 };
 
 struct ShaftTuningOptions {
@@ -307,9 +308,13 @@ struct ShaftTuningOptions {
   PrescribedGripOptions simulation{0.2, 1e-5, 2e-3, 9.81};
 };
 
-/// Mean absolute error of the deflections at impact over a set of swings.
+/// Mean absolute error of the deflections at impact over a set of swings,
+/// and the standard deviation of the absolute errors (thesis Table 4.3
+/// gives MAE ± SD). Twist over the swings that carry it (twist_swings).
 struct DeflectionError {
   double toe_down_mm = 0.0, lead_mm = 0.0, twist_deg = 0.0;
+  double toe_down_sd_mm = 0.0, lead_sd_mm = 0.0, twist_sd_deg = 0.0;
+  std::size_t twist_swings = 0;
 };
 
 struct ShaftTuningResult {
@@ -319,6 +324,8 @@ struct ShaftTuningResult {
   std::vector<std::size_t> train, test;
   DeflectionError train_mae, test_mae;  ///< at impact, as thesis Table 4.3
   DeflectionError start_test_mae;       ///< the start club's, for comparison
+  DeflectionError start_train_mae;
+  double gj_scale = 1.0;                ///< fitted GJ(x) / start GJ(x)
   int iterations = 0, simulations = 0;
   bool converged = false;
 };

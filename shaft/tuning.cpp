@@ -90,6 +90,15 @@ ShaftDeflection atImpact(const MeasuredSwing& s, const std::vector<ShaftDeflecti
   return series[i];
 }
 
+// Mean and standard deviation of absolute errors.
+void meanAndSd(const std::vector<double>& v, double scale, double& mean, double& sd) {
+  mean = sd = 0.0;
+  if (v.empty()) return;
+  for (double x : v) mean += scale * x / v.size();
+  for (double x : v) sd += (scale * x - mean) * (scale * x - mean) / v.size();
+  sd = std::sqrt(sd);
+}
+
 DeflectionError impactMae(const ClubDescription& d, const std::vector<MeasuredSwing>& swings,
                           const std::vector<size_t>& which, const PrescribedGripOptions& o, int threads) {
   std::vector<ShaftDeflection> err(which.size());
@@ -100,12 +109,17 @@ DeflectionError impactMae(const ClubDescription& d, const std::vector<MeasuredSw
     err[k] = {std::fabs(sim.toe_down_m - meas.toe_down_m), std::fabs(sim.lead_m - meas.lead_m),
               std::fabs(sim.twist_rad - meas.twist_rad)};
   });
-  DeflectionError e;
-  for (const auto& x : err) {
-    e.toe_down_mm += 1e3 * x.toe_down_m / err.size();
-    e.lead_mm += 1e3 * x.lead_m / err.size();
-    e.twist_deg += x.twist_rad * 180.0 / SimTK::Pi / err.size();
+  std::vector<double> toe, lead, twist;
+  for (size_t k = 0; k < err.size(); ++k) {
+    toe.push_back(err[k].toe_down_m);
+    lead.push_back(err[k].lead_m);
+    if (swings[which[k]].has_twist) twist.push_back(err[k].twist_rad);
   }
+  DeflectionError e;
+  meanAndSd(toe, 1e3, e.toe_down_mm, e.toe_down_sd_mm);
+  meanAndSd(lead, 1e3, e.lead_mm, e.lead_sd_mm);
+  meanAndSd(twist, 180.0 / SimTK::Pi, e.twist_deg, e.twist_sd_deg);
+  e.twist_swings = twist.size();
   return e;
 }
 
@@ -146,7 +160,9 @@ ShaftTuningResult tuneShaft(const ClubDescription& start, const std::vector<Meas
     lo.push_back(std::log(2.0));
     hi.push_back(std::log(400.0));
   }
-  if (o.fit_torsion) {
+  // GJ is seen only through the twist: without a twist record it stays.
+  const bool any_twist = std::any_of(r.train.begin(), r.train.end(), [&](size_t i) { return swings[i].has_twist; });
+  if (o.fit_torsion && any_twist) {
     L.gj_index = L.count++;
     x0.push_back(0.0);
     lo.push_back(std::log(0.2));
@@ -176,10 +192,10 @@ ShaftTuningResult tuneShaft(const ClubDescription& start, const std::vector<Meas
         for (size_t i = 0; i < sim.size(); ++i) {
           out.push_back(1e3 * (sim[i].toe_down_m - s.deflection[i].toe_down_m));
           out.push_back(1e3 * (sim[i].lead_m - s.deflection[i].lead_m));
-          out.push_back((sim[i].twist_rad - s.deflection[i].twist_rad) * 180.0 / SimTK::Pi);
+          if (s.has_twist) out.push_back((sim[i].twist_rad - s.deflection[i].twist_rad) * 180.0 / SimTK::Pi);
         }
       } catch (const InputError&) {
-        out.assign(3 * s.time_s.size(), 1e3);  // a non-physical trial club: a large, finite cost
+        out.assign((s.has_twist ? 3 : 2) * s.time_s.size(), 1e3);  // a non-physical trial club: a large, finite cost
       }
     });
     simulations += static_cast<int>(r.train.size());
@@ -195,12 +211,14 @@ ShaftTuningResult tuneShaft(const ClubDescription& start, const std::vector<Meas
   r.fitted = clubAt(start, L, fit.x);
   r.node_x_m = L.node_x_m;
   for (int i = 0; i < kNodes; ++i) r.ei_nodes_Nm2.push_back(std::exp(fit.x[i]));
+  if (L.gj_index >= 0) r.gj_scale = std::exp(fit.x[L.gj_index]);
   r.iterations = fit.iterations;
   r.converged = fit.converged;
   r.train_mae = impactMae(r.fitted, swings, r.train, o.simulation, o.threads);
   r.test_mae = impactMae(r.fitted, swings, r.test, o.simulation, o.threads);
   r.start_test_mae = impactMae(start, swings, r.test, o.simulation, o.threads);
-  r.simulations = simulations + 2 * static_cast<int>(r.test.size()) + static_cast<int>(r.train.size());
+  r.start_train_mae = impactMae(start, swings, r.train, o.simulation, o.threads);
+  r.simulations = simulations + 2 * static_cast<int>(r.test.size() + r.train.size());
   return r;
 }
 

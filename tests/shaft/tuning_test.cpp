@@ -22,27 +22,6 @@ using SimTK::Vec3;
 
 namespace {
 
-MeasuredSwing swingMotion(double T, double p, double tilt_rad) {
-  MeasuredSwing s;
-  s.grip = golfdrive::scenarios::syntheticDownswing(T, p, tilt_rad);
-  s.impact_time_s = T;
-  return s;
-}
-
-// "Measured": the hidden club simulated at a tighter accuracy than the fit
-// uses, sampled every 2 ms from takeaway to the end.
-void measure(MeasuredSwing& s, const ClubDescription& hidden, const PrescribedGripOptions& fit_options) {
-  PrescribedGripOptions o = fit_options;
-  o.accuracy = 1e-7;
-  o.sample_interval_s = 1e-3;
-  const auto r = golfdrive::shaft::simulatePrescribedGrip(hidden, "flexible", s.grip, o);
-  for (size_t i = 0; i < r.time_s.size(); i += 2)
-    if (r.time_s[i] >= -1e-9) {
-      s.time_s.push_back(r.time_s[i]);
-      s.deflection.push_back(r.deflection[i]);
-    }
-}
-
 // The hidden shaft: softer near the hands, stiffer at the tip than the
 // start profile (85 -> 20 N·m² linear), a cubic; GJ 20 % low; more damping.
 ClubDescription hiddenClub() {
@@ -62,11 +41,12 @@ void runTuning(int swings, int iterations, int threads, double ei_tolerance) {
   o.threads = threads;
   std::vector<MeasuredSwing> data;
   for (int k = 0; k < swings; ++k) {
-    // Vary the tempo, the release and the plane.
-    MeasuredSwing s = swingMotion(0.27 + 0.06 * k / std::max(1, swings - 1), 0.9 + 0.2 * ((k * 3) % swings) / swings,
-                                  0.7 + 0.2 * ((k * 2) % swings) / swings);
-    measure(s, hidden, o.simulation);
-    data.push_back(std::move(s));
+    // Vary the tempo, the release and the plane; "measured": the hidden club
+    // at a tighter accuracy (1e-7) than the fit's (1e-5).
+    const golfdrive::scenarios::SwingShape shape{0.27 + 0.06 * k / std::max(1, swings - 1),
+                                                 0.9 + 0.2 * ((k * 3) % swings) / swings,
+                                                 0.7 + 0.2 * ((k * 2) % swings) / swings};
+    data.push_back(golfdrive::scenarios::syntheticMeasuredSwing(hidden, shape, o.simulation));
   }
   const auto r = golfdrive::shaft::tuneShaft(start, data, o);
   std::printf("tuning: %zu train, %zu test swings, %d iterations, %d simulations\n", r.train.size(), r.test.size(),
