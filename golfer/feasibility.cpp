@@ -49,14 +49,23 @@ std::array<std::pair<double, double>, kNumCoords> rangeOfMotion() {
   // X-factor about 47 deg at the top plus 5 deg of stretch (Cheetham et al.
   // 2001), the longest hitters near 60.
   r[kTorsoRotation] = {-60 * deg, 60 * deg};
-  // Shoulder: flexion 180, extension 60 (AAOS). Second axis (horizontal
-  // add/abduction when the arm is raised): adduction 45 deg past forward
-  // (AAOS horizontal adduction 135 from the side) plus 40 deg of scapular
-  // protraction the model's fixed shoulder centres cannot show, which also
-  // clears Table 3.2's adduction breakpoint (-1.35 rad = 77 deg, where the
-  // thesis's passive torque only begins); abduction to 45 deg behind the
-  // frontal plane (135 from forward).
-  for (int c : {kLeadShoulderFlexExt, kTrailShoulderFlexExt}) r[c] = {-180 * deg, 60 * deg};
+  // Consistency with the passive torques the model applies (Eq. 3.5, Table
+  // 3.2): every limit lies at or beyond its joint's breakpoint, where the
+  // passive torque only begins to rise; past the two stiff stops (k >= 10
+  // /rad: wrist radial deviation, elbow extension) it lies at least one
+  // e-folding length 1/k beyond it, where that torque has risen e-fold.
+  //
+  // Shoulder: flexion 180 (AAOS); extension 75: AAOS 60 and Boone & Azen 62
+  // are glenohumeral-plus-girdle values for the arm at the side, but the
+  // model's fixed shoulder centres cannot show scapular tilt and Table 3.2's
+  // extension breakpoint is 1.27 rad = 72.8 deg, so the limit sits just past
+  // it. Second axis (horizontal add/abduction when the arm is raised):
+  // adduction 45 deg past forward (AAOS horizontal adduction 135 from the
+  // side) plus 40 deg of scapular protraction the model's fixed shoulder
+  // centres cannot show, which also clears Table 3.2's adduction breakpoint
+  // (-1.35 rad = 77 deg); abduction to 45 deg behind the frontal plane (135
+  // from forward).
+  for (int c : {kLeadShoulderFlexExt, kTrailShoulderFlexExt}) r[c] = {-180 * deg, 75 * deg};
   for (int c : {kLeadShoulderAddAbd, kTrailShoulderAddAbd}) r[c] = {-85 * deg, 135 * deg};
   // Forearm: passive pronation 85, supination 90 (Zwerus et al. 2017: active
   // 80 / 87, passive 3-5 more). The lead arm has no elbow and its shoulder
@@ -64,12 +73,21 @@ std::array<std::pair<double, double>, kNumCoords> rangeOfMotion() {
   // lateral 90, AAOS) in series with the forearm's.
   r[kLeadForearmProSup] = {-180 * deg, 155 * deg};
   r[kTrailForearmProSup] = {-90 * deg, 85 * deg};
-  // Wrist: radial deviation 20 (AAOS; Boone & Azen 22), ulnar 35 (Boone &
-  // Azen 36; AAOS 30); flexion 80, extension 70 (AAOS).
-  r[kLeadWristUlnRad] = r[kTrailWristUlnRad] = {-35 * deg, 20 * deg};
+  // Wrist deviation: radial 30 deg. AAOS 20 and Boone & Azen 22 are active
+  // values and lie inside Table 3.2's radial breakpoint (0.42 rad = 24.1
+  // deg), where the model's passive torque has not yet begun to resist;
+  // 24.1 deg + 1/k4 (5.5 deg) = 29.6 deg, where it has risen e-fold (2.5
+  // N·m; 2.7 N·m at 30 deg, 3 % of Table 3.1's 90 N·m wrist torque). Golf data agree: the lead wrist's radial deviation (the
+  // "cock") at the top of elite drives is commonly 20-35 deg. Ulnar 35
+  // (Boone & Azen 36; AAOS 30), past the -0.51 rad = -29.2 deg breakpoint.
+  // Flexion 80, extension 70 (AAOS), past the +-1.1 rad (64-65 deg)
+  // breakpoints.
+  r[kLeadWristUlnRad] = r[kTrailWristUlnRad] = {-35 * deg, 30 * deg};
   r[kTrailWristFlexExt] = {-80 * deg, 70 * deg};
   // Elbow: flexion 150 (AAOS), extension to 5 deg past straight (Zwerus et
-  // al. 2017: active 2 deg of hyperextension, passive 3-5 more).
+  // al. 2017: active 2 deg of hyperextension, passive 3-5 more): past Table
+  // 3.2's 0.03 rad = 1.7 deg stop by more than 1/k4 = 2.8 deg, where its
+  // passive torque is 11.5 N·m (13 % of Table 3.1's 90 N·m elbow torque).
   r[kTrailElbowFlexExt] = {-150 * deg, 5 * deg};
   return r;
 }

@@ -89,5 +89,43 @@ TEST(RangeOfMotion, OrderedMirroredAndHoldingTheThesisAddress) {
     EXPECT_GT(passive[c].theta1_rad, rom[c].first) << jointTable()[c].name;
 }
 
+TEST(RangeOfMotion, LiesAtOrBeyondThePassiveBreakpoints) {
+  // A limit inside a Table 3.2 breakpoint would flag postures that the
+  // model's passive torque (Eq. 3.5) does not yet resist, so any swing that
+  // reaches the breakpoint would break it unopposed.
+  const auto rom = rangeOfMotion();
+  const auto passive = MuscleParams::defaultPassive();
+  for (int c = kPelvisRotation; c < kNumCoords; ++c) {
+    EXPECT_LE(rom[c].first, passive[c].theta1_rad) << jointTable()[c].name;
+    EXPECT_GE(rom[c].second, passive[c].theta2_rad) << jointTable()[c].name;
+  }
+  // Stiff stops (k >= 10 /rad): the limit is at least one e-folding length
+  // past the breakpoint, where the passive torque has risen e-fold, so the
+  // stop resists before the limit is reached.
+  int stiff = 0;
+  for (int c = kPelvisRotation; c < kNumCoords; ++c) {
+    const PassiveCurve& p = passive[c];
+    if (p.k2 >= 10.0) {
+      ++stiff;
+      EXPECT_LE(rom[c].first, p.theta1_rad - 1.0 / p.k2) << jointTable()[c].name;
+    }
+    if (p.k4 >= 10.0) {
+      ++stiff;
+      EXPECT_GE(rom[c].second, p.theta2_rad + 1.0 / p.k4) << jointTable()[c].name;
+      // At the limit the passive torque opposes the motion by at least e k3.
+      const double T_Nm = -p.k3_Nm * std::exp(-p.k4 * (p.theta2_rad - rom[c].second));
+      EXPECT_LE(T_Nm, -std::exp(1.0) * p.k3_Nm) << jointTable()[c].name;
+    }
+  }
+  // Table 3.2's stiff stops: both wrists' radial deviation and the elbow's
+  // extension.
+  EXPECT_EQ(stiff, 3);
+  // The lead wrist's radial limit stays anatomical: within the 20-35 deg
+  // reported for the wrist cock at the top of elite drives.
+  const double deg = SimTK::Pi / 180.0;
+  EXPECT_GE(rom[kLeadWristUlnRad].second, 20 * deg);
+  EXPECT_LE(rom[kLeadWristUlnRad].second, 35 * deg);
+}
+
 }  // namespace
 }  // namespace golfdrive::golfer

@@ -190,7 +190,7 @@ TEST(FeasibilitySwing, Table44ReportIsFiniteAndFlagsTheKnownExcursions) {
   EXPECT_GT(r.steps_observed, 0.8 * run.result.steps);
   EXPECT_LE(r.steps_observed, run.result.steps);
   // docs/golfer.md: the lead wrist reaches +1.0 rad of radial deviation
-  // (limit +20 deg = 0.35 rad) and the torso 1.98 rad (limit 60 deg).
+  // (limit +30 deg = 0.52 rad) and the torso 1.98 rad (limit 60 deg).
   const auto rom = rangeOfMotion();
   EXPECT_NEAR(r.rom_excess[kLeadWristUlnRad], 1.0 - rom[kLeadWristUlnRad].second, 0.1);
   EXPECT_NEAR(r.rom_excess[kTorsoRotation], 1.98 - rom[kTorsoRotation].second, 0.1);
