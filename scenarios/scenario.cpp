@@ -25,11 +25,15 @@ Scenario parse(const std::string& text, const std::string& source_name,
   s.sha256 = sha256Hex(text);
   s.name = root.text("name", "");
   s.description = root.text("description", "");
-  s.task = root.choice("task", {"flight", "simulate"}, "flight");
+  s.task = root.choice("task", {"flight", "simulate", "optimize"}, "flight");
   s.seed = root.integer("seed", {0, 2147483647.0}, 1);
   s.flight = readFlightParams(root);
   if (s.task == "flight") s.launch = readLaunch(root.map("launch"));
-  if (s.task == "simulate") s.drive = readDriveSetup(root, base_dir, s.flight);
+  if (s.task == "simulate" || s.task == "optimize") s.drive = readDriveSetup(root, base_dir, s.flight);
+  if (s.task == "optimize") {
+    s.optimize = readOptimizeOptions(root.map("optimize"), s.optimize_space);
+    s.optimize.seed = static_cast<unsigned long long>(s.seed);
+  }
   root.finish();
   return s;
 }
@@ -45,6 +49,16 @@ Scenario loadScenarioFile(const std::string& path) {
   std::stringstream buf;
   buf << in.rdbuf();
   return parse(buf.str(), path, std::filesystem::path(path).parent_path().string());
+}
+
+SwingOptimizationSetup optimizationSetup(const Scenario& s) {
+  SwingOptimizationSetup setup = optimizationSetupFrom(s.drive);
+  if (s.task == "optimize") {
+    const double t_sim_s = setup.space.t_sim_s;  // the swing's duration (Table 3.4's t_sim)
+    setup.space = s.optimize_space;
+    setup.space.t_sim_s = t_sim_s;
+  }
+  return setup;
 }
 
 Scenario embeddedDefaultScenario() {

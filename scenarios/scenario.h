@@ -4,11 +4,13 @@
 /// validated with line numbers, then immutable for the run.
 ///
 ///   name, description            free text
-///   task: flight | simulate      (optimize, sweep follow)
+///   task: flight | simulate | optimize   (sweep follows)
 ///   seed: 1                      recorded in results
 ///   launch: {...}                task flight: the launch conditions
 ///   golfer, club, schedule, tee, task simulate: the drive (drive_config.h)
 ///   impact, swing, outputs
+///   optimize: {...}              task optimize: the drive's sections plus the
+///                                optimiser's (optimize_task.h)
 ///   ball, weather, flight        see flight_config.h
 
 #include <string>
@@ -16,6 +18,7 @@
 #include "ballflight/ballflight.h"
 #include "core/launch.h"
 #include "scenarios/drive.h"
+#include "scenarios/optimize_task.h"
 
 namespace golfdrive::scenarios {
 
@@ -28,10 +31,16 @@ struct Scenario {
   int seed = 1;
   LaunchConditions launch;          ///< task flight
   ballflight::FlightParams flight;
-  DriveSetup drive;                 ///< task simulate (flight params included)
+  DriveSetup drive;                 ///< tasks simulate and optimize (flight params included)
+  OptimizeOptions optimize;         ///< task optimize
+  ScheduleSpaceOptions optimize_space;  ///< task optimize: the variables' extras
 };
 
 Scenario loadScenarioFile(const std::string& path);
+
+/// The optimisation problem of a simulate or optimize scenario: its drive,
+/// and for task optimize the extra variables of its optimize: section.
+SwingOptimizationSetup optimizationSetup(const Scenario& s);
 Scenario parseScenario(const std::string& text, const std::string& source_name);
 
 /// The default scenario compiled into the program (the README's first

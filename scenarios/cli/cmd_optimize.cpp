@@ -33,11 +33,12 @@ scenarios::SwingOptimizationSetup setupFor(const OptimizeCliOptions& o,
     // A drive scenario (scenarios/scenario.h): its golfer, club, tee,
     // schedule (the start point), ball, weather and impact model.
     const scenarios::Scenario sc = scenarios::loadScenarioFile(o.scenario);
-    if (sc.task != "simulate")
-      throw InputError(o.scenario + ": optimize needs a drive scenario (task: simulate), not '" +
-                       sc.task + "'");
+    if (sc.task != "simulate" && sc.task != "optimize")
+      throw InputError(o.scenario + ": key 'task': optimize needs a drive scenario (task: "
+                       "optimize or simulate), not '" + sc.task + "'");
+    if (sc.task == "optimize") options = sc.optimize;  // the command's options override these
     options.seed = static_cast<unsigned long long>(sc.seed);
-    return scenarios::optimizationSetupFrom(sc.drive);
+    return scenarios::optimizationSetup(sc);
   }
   if (!std::filesystem::exists(o.club_file))
     throw InputError("club file '" + o.club_file + "' not found (give --club FILE)");

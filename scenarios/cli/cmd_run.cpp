@@ -23,10 +23,18 @@ void addRunCommand(CLI::App& app, int& exit_code) {
                                       : scenarios::loadScenarioFile(*scenario_path);
     std::cout << "golfdrive " << versionString() << "  scenario " << s.source_name << "\n";
     if (!s.description.empty()) std::cout << "         " << s.description << "\n";
-    if (s.task == "simulate")
+    if (s.task == "simulate") {
       scenarios::runDriveScenario(s, *out_dir);
-    else
+    } else if (s.task == "optimize") {
+      // The scenario's own options; `golfdrive optimize` adds --threads,
+      // --resume and the other overrides.
+      const auto out = scenarios::runOptimization(scenarios::optimizationSetup(s), s.optimize, *out_dir, false,
+                                                  scenarios::consoleProgress());
+      std::cout << "golfdrive run: " << out.evaluations << " evaluations, best cost " << out.cost
+                << "; wrote " << *out_dir << "/results.json, history.csv, schedule.yaml\n";
+    } else {
       scenarios::runFlightScenario(s, *out_dir);
+    }
     exit_code = 0;
   });
 }
