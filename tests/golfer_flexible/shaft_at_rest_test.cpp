@@ -27,9 +27,9 @@ TEST(FlexibleClubAtAddress, SettlesToTheFeStaticDeflectionUnderGravity) {
   GolferSystem golfer(GolferParams{}, club, pose, ActivationSchedule{}, s);
   SimTK::State& state = golfer.state();
   const shaft::ClubBodies& b = golfer.club();
-  // Released undeformed, the shaft is out of balance: gravity alone.
-  EXPECT_DOUBLE_EQ(shaft::shaftRange(b, state).tip_deflection_m, 0.0);
-  shaft::settleShaftAtRest(b, state);
+  // The golfer system starts its shaft at rest under gravity
+  // (golfer/system.cpp), not undeformed.
+  EXPECT_GT(shaft::shaftRange(b, state).tip_deflection_m, 1e-3);
   const SimTK::Vector q = b.head.getQAsVector(state);
 
   golfer.system().realize(state, SimTK::Stage::Position);
@@ -77,6 +77,7 @@ TEST(FlexibleClubAtAddress, RangeFlagTripsAtTheElementLimits) {
   const shaft::ClubBodies& b = golfer.club();
   const double limit_m = shaft::kValidTipDeflectionFraction * b.flexible_length_m;
   EXPECT_GT(b.flexible_length_m, 0.9);  // 45.75 in club, clamp at the trail hand
+  for (int i = 0; i < shaft::kModalCoordinates; ++i) b.head.setOneQ(state, i, 0.0);  // undo the droop
   b.head.setOneQ(state, 2, 0.99 * limit_m);
   EXPECT_TRUE(shaft::shaftRange(b, state).within_valid_range);
   b.head.setOneQ(state, 2, 1.01 * limit_m);
