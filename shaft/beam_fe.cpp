@@ -13,12 +13,9 @@
 namespace golfdrive::shaft {
 namespace {
 
-// 4-point Gauss–Legendre on [0, 1]: exact for the degree-7 integrands of
-// cubic profiles times Hermite products (degree ≤ 3 + 4 for stiffness).
-constexpr double kGaussX[4] = {0.0694318442029737, 0.3300094782075719, 0.6699905217924281,
-                               0.9305681557970263};
-constexpr double kGaussW[4] = {0.1739274225337269, 0.3260725774662731, 0.3260725774662731,
-                               0.1739274225337269};
+// Quadrature: kGauss4X/kGauss4W (beam_internal.h), exact for the degree-7
+// integrands of cubic profiles times Hermite products (degree ≤ 3 + 4 for
+// stiffness).
 
 // Hermite cubic on an element of length h at ξ ∈ [0, 1]: values, first and
 // second x-derivatives for DOFs (u0, u0', u1, u1').
@@ -48,7 +45,7 @@ FeMatrices assembleFe(const ShaftProfile& s, const Clamp& clamp, int elements) {
   for (int e = 0; e < elements; ++e) {
     const int base = e * kDofPerNode;
     for (int g = 0; g < 4; ++g) {
-      const double xi = kGaussX[g], w = kGaussW[g] * h;
+      const double xi = kGauss4X[g], w = kGauss4W[g] * h;
       const double x = x0 + (e + xi) * h;
       double N[4], dN[4], ddN[4];
       hermite(xi, h, N, dN, ddN);

@@ -17,6 +17,15 @@ Eigen::MatrixXd tipBodyMassMatrix(const TipBody& tip);
 BeamModes modesOf(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M,
                   const std::vector<int>& family_of_dof);
 
+/// 4-point Gauss–Legendre on [0, 1], exact to degree 7: the nodes
+/// (1 ± ξ_i)/2 and half the weights of the [−1, 1] rule (Abramowitz &
+/// Stegun Table 25.4: ξ = 0.339981043584856, 0.861136311594053;
+/// w = 0.652145154862546, 0.347854845137454).
+inline constexpr double kGauss4X[4] = {0.0694318442029737, 0.3300094782075719, 0.6699905217924281,
+                                       0.9305681557970263};
+inline constexpr double kGauss4W[4] = {0.1739274225687269, 0.3260725774312731, 0.3260725774312731,
+                                       0.1739274225687269};
+
 inline constexpr int kDofPerNode = 5;  // v, v', w, w', φ per node
 
 /// FE matrices of the shaft alone between the clamp and the tip, clamped

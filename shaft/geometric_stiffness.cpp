@@ -16,13 +16,9 @@
 namespace golfdrive::shaft {
 namespace {
 
-// 4-point Gauss–Legendre on [0, 1] (exact to degree 7; the tension-weighted
-// integrands reach degree 9, whose error on the 120-element mesh is far
-// below the reduction's own).
-constexpr double kGaussX[4] = {0.0694318442029737, 0.3300094782075719, 0.6699905217924281,
-                               0.9305681557970263};
-constexpr double kGaussW[4] = {0.1739274225687269, 0.3260725774312731, 0.3260725774312731,
-                               0.1739274225687269};
+// Quadrature: kGauss4X/kGauss4W (beam_internal.h), exact to degree 7; the
+// tension-weighted integrands reach degree 9, whose error on the
+// 120-element mesh is far below the reduction's own.
 
 // Slopes dN/dx of the cubic Hermite shapes (v0, v0', v1, v1') at ξ = x/h.
 void hermiteSlopes(double xi, double h, double dN[4]) {
@@ -36,8 +32,8 @@ void hermiteSlopes(double xi, double h, double dN[4]) {
 double outboard(const ShaftProfile& s, double x, double b, double x_c, int k) {
   double sum = 0.0;
   for (int g = 0; g < 4; ++g) {
-    const double sg = x + kGaussX[g] * (b - x);
-    sum += kGaussW[g] * (b - x) * s.massPerLength(sg) * std::pow(sg - x_c, k);
+    const double sg = x + kGauss4X[g] * (b - x);
+    sum += kGauss4W[g] * (b - x) * s.massPerLength(sg) * std::pow(sg - x_c, k);
   }
   return sum;
 }
@@ -50,7 +46,7 @@ Eigen::MatrixXd weightedSlopeMatrix(const ShaftProfile& s, const Clamp& c, int e
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
   for (int e = 0; e < elements; ++e)
     for (int g = 0; g < 4; ++g) {
-      const double xi = kGaussX[g], x = x0 + (e + xi) * h, wt = kGaussW[g] * h * w(x);
+      const double xi = kGauss4X[g], x = x0 + (e + xi) * h, wt = kGauss4W[g] * h * w(x);
       double dN[4];
       hermiteSlopes(xi, h, dN);
       for (int i = 0; i < 4; ++i)

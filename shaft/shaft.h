@@ -334,7 +334,9 @@ struct ShaftTuningResult {
 /// the tip; the butt end inside the hands cannot be seen by the swing and
 /// keeps the start profile's shape), a GJ scale and the bending damping
 /// ratio of `start` to the deflection histories of the training swings by
-/// Levenberg–Marquardt (optim), then reports the impact MAE on train and test.
+/// Levenberg–Marquardt (optim), with a smoothness prior on the third
+/// difference of ln EI at the nodes (tuning.cpp: the EI fit alone is a flat
+/// valley), then reports the impact MAE on train and test.
 ShaftTuningResult tuneShaft(const ClubDescription& start, const std::vector<MeasuredSwing>& swings,
                             const ShaftTuningOptions& options);
 

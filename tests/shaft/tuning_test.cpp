@@ -76,10 +76,11 @@ void runTuning(int swings, int iterations, int threads, double ei_tolerance) {
 
 }  // namespace
 
-// CI: a coarse fit (4 training swings, 8 iterations, ~80-110 s on the
-// shared 2-core machine). Its EI lands at 9.8-10.2 % worst error near the
-// clamp, where four swings identify EI least, so CI allows 15 %; the
-// acceptance figure (10 %) is the Slow suite's, with ten swings.
-TEST(ShaftTuning, RecoversAHiddenStiffnessProfile) { runTuning(5, 8, 2, 0.15); }
+// CI: a coarse fit (4 training swings, 8 iterations, ~60-100 s on the
+// shared 2-core machine). With the smoothness prior of tuning.cpp its worst
+// EI error is 1.6 % (2.4 % with a quadrature weight perturbed by 3.5e-11;
+// 4.4-8.2 % without the prior, path-dependent), so CI holds the 10 %
+// acceptance itself; the Slow suite fits ten swings to convergence.
+TEST(ShaftTuning, RecoversAHiddenStiffnessProfile) { runTuning(5, 8, 2, 0.10); }
 
 TEST(SlowShaftTuning, RecoversAHiddenStiffnessProfileFromTenSwings) { runTuning(10, 25, 2, 0.10); }
