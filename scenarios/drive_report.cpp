@@ -95,6 +95,26 @@ json scheduleJson(const golfer::ActivationSchedule& s, const std::string& proven
 
 }  // namespace
 
+json driveKeyNumbers(const DriveResult& r) {
+  const bool hit = r.impact_found, flown = r.flown;
+  const auto& l = r.impact.launch;
+  return {{"clubhead_speed_mph", nullable(hit, units::mpsToMph(r.delivery.clubhead_speed_mps))},
+          {"attack_angle_deg", nullable(hit, units::radToDeg(r.delivery.attack_angle_rad))},
+          {"club_path_deg", nullable(hit, units::radToDeg(r.delivery.club_path_rad))},
+          {"face_angle_deg", nullable(hit, units::radToDeg(r.delivery.face_angle_rad))},
+          {"dynamic_loft_deg", nullable(hit, units::radToDeg(r.delivery.dynamic_loft_rad))},
+          {"toe_mm", nullable(hit, units::mToMm(r.impact.toe_m))},
+          {"up_mm", nullable(hit, units::mToMm(r.impact.up_m))},
+          {"ball_speed_mph", nullable(flown, units::mpsToMph(l.ball_speed_mps))},
+          {"launch_angle_deg", nullable(flown, units::radToDeg(l.launch_angle_rad))},
+          {"launch_direction_deg", nullable(flown, units::radToDeg(l.launch_direction_rad))},
+          {"backspin_rpm", nullable(flown, units::radpsToRpm(l.backspin_radps))},
+          {"sidespin_rpm", nullable(flown, units::radpsToRpm(l.sidespin_radps))},
+          {"carry_yd", nullable(flown, units::mToYd(r.flight.carry_m))},
+          {"offline_yd", nullable(flown, units::mToYd(r.flight.offline_m))},
+          {"apex_yd", nullable(flown, units::mToYd(r.flight.apex_m))}};
+}
+
 json driveResultsJson(const Scenario& s, const DriveRig& rig, const DriveResult& r) {
   const DriveSetup& d = s.drive;
   json j = resultsHeader(s);
@@ -102,24 +122,12 @@ json driveResultsJson(const Scenario& s, const DriveRig& rig, const DriveResult&
                            {"accuracy", d.swing.accuracy},
                            {"loop_tolerance_m", d.swing.constraint_tolerance},
                            {"impact_event_window_s", 1e-6}};
-  const bool hit = r.impact_found;
-  const bool flown = r.flown;
   j["strike"] = strikeName(r);
-  j["clubhead_speed_mph"] = nullable(hit, units::mpsToMph(r.delivery.clubhead_speed_mps));
-  j["attack_angle_deg"] = nullable(hit, units::radToDeg(r.delivery.attack_angle_rad));
-  j["club_path_deg"] = nullable(hit, units::radToDeg(r.delivery.club_path_rad));
-  j["face_angle_deg"] = nullable(hit, units::radToDeg(r.delivery.face_angle_rad));
-  j["dynamic_loft_deg"] = nullable(hit, units::radToDeg(r.delivery.dynamic_loft_rad));
-  j["toe_mm"] = nullable(hit, units::mToMm(r.impact.toe_m));
-  j["up_mm"] = nullable(hit, units::mToMm(r.impact.up_m));
-  if (flown) {
-    addLaunchKeys(j, r.impact.launch);
+  j.update(driveKeyNumbers(r));
+  if (r.flown) {
+    addLaunchKeys(j, r.impact.launch);  // the same values, plus spin axis and landing
     addFlightKeys(j, r.flight);
     j["smash_factor"] = r.impact.launch.ball_speed_mps / r.delivery.clubhead_speed_mps;
-  } else {
-    for (const char* k : {"ball_speed_mph", "launch_angle_deg", "launch_direction_deg",
-                          "backspin_rpm", "sidespin_rpm", "carry_yd", "offline_yd", "apex_yd"})
-      j[k] = nullptr;
   }
   j["max_constraint_error_m"] = r.swing.max_loop_error_m;
   j["simulated_time_s"] = r.simulated_time_s;

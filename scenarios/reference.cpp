@@ -8,6 +8,7 @@
 #include <map>
 
 #include "core/units.h"
+#include "scenarios/drive_report.h"
 #include "scenarios/scenario.h"
 
 namespace golfdrive::scenarios {
@@ -58,25 +59,8 @@ double referenceTolerance(const std::string& name) {
 }
 
 json referenceRecord(const DriveResult& r) {
-  json keys;
-  const bool hit = r.impact_found;
-  keys["impact_time_s"] = value(r.impact_time_s > 0, r.impact_time_s);
-  keys["clubhead_speed_mph"] = value(hit, units::mpsToMph(r.delivery.clubhead_speed_mps));
-  keys["attack_angle_deg"] = value(hit, units::radToDeg(r.delivery.attack_angle_rad));
-  keys["club_path_deg"] = value(hit, units::radToDeg(r.delivery.club_path_rad));
-  keys["face_angle_deg"] = value(hit, units::radToDeg(r.delivery.face_angle_rad));
-  keys["dynamic_loft_deg"] = value(hit, units::radToDeg(r.delivery.dynamic_loft_rad));
-  keys["toe_mm"] = value(hit, units::mToMm(r.impact.toe_m));
-  keys["up_mm"] = value(hit, units::mToMm(r.impact.up_m));
-  const auto& l = r.impact.launch;
-  keys["ball_speed_mph"] = value(r.flown, units::mpsToMph(l.ball_speed_mps));
-  keys["launch_angle_deg"] = value(r.flown, units::radToDeg(l.launch_angle_rad));
-  keys["launch_direction_deg"] = value(r.flown, units::radToDeg(l.launch_direction_rad));
-  keys["backspin_rpm"] = value(r.flown, units::radpsToRpm(l.backspin_radps));
-  keys["sidespin_rpm"] = value(r.flown, units::radpsToRpm(l.sidespin_radps));
-  keys["carry_yd"] = value(r.flown, units::mToYd(r.flight.carry_m));
-  keys["offline_yd"] = value(r.flown, units::mToYd(r.flight.offline_m));
-  keys["apex_yd"] = value(r.flown, units::mToYd(r.flight.apex_m));
+  json keys = driveKeyNumbers(r);
+  keys["impact_time_s"] = value(r.impact_found, r.impact_time_s);
   keys["peak_clubhead_speed_mph"] = units::mpsToMph(r.swing.peak_clubhead_speed_mps);
   keys["max_constraint_error_m"] = r.swing.max_loop_error_m;
 

@@ -10,6 +10,7 @@
 #include "core/units.h"
 #include "core/version.h"
 #include "scenarios/cli/commands.h"
+#include "scenarios/drive_report.h"
 #include "scenarios/golfer_config.h"
 #include "scenarios/results_io.h"
 
@@ -26,21 +27,6 @@ std::string fileHash(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return sha256Hex(ss.str());
-}
-
-std::string toCsv(const golfer::SwingResult& r) {
-  std::string out;
-  for (size_t i = 0; i < r.columns.size(); ++i) out += (i ? "," : "") + r.columns[i];
-  out += "\n";
-  char buf[32];
-  for (const auto& row : r.rows) {
-    for (size_t i = 0; i < row.size(); ++i) {
-      std::snprintf(buf, sizeof buf, "%s%.9g", i ? "," : "", row[i]);
-      out += buf;
-    }
-    out += "\n";
-  }
-  return out;
 }
 
 nlohmann::json poseJson(const golfer::AddressPose& p) {
@@ -81,7 +67,7 @@ void runSwing(const SwingOptions& o) {
   const golfer::SwingResult r = golfer::simulateSwing(cfg.golfer, *club, pose, schedule, cfg.swing);
 
   std::filesystem::create_directories(o.out_dir);
-  scenarios::writeFileAtomically(o.out_dir + "/swing.csv", toCsv(r));
+  scenarios::writeFileAtomically(o.out_dir + "/swing.csv", scenarios::swingCsv(r));
   nlohmann::json j;
   j["golfdrive_version"] = versionString();
   j["golfer_file"] = {{"file", o.golfer_file}, {"sha256", fileHash(o.golfer_file)}};

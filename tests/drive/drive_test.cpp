@@ -29,6 +29,18 @@ const DriveRig& rig() {
   return r;
 }
 
+// The face centre crossing its address X plane toward the target.
+golfer::SwingEvent ballPlaneEvent() {
+  golfer::SwingEvent plane;
+  plane.direction = golfer::SwingEvent::Direction::Rising;
+  plane.earliest_s = downswingStart_s(rigidSetup().schedule);
+  const double x0 = rig().pose.face_centre_m.x;
+  plane.witness = [x0](const golfer::GolferSystem& g, const SimTK::State& s) {
+    return g.faceCentre(s).x - x0;
+  };
+  return plane;
+}
+
 // Where the face centre is, which way the face points and how fast the
 // face moves when the Table 4.4 downswing crosses the address X plane.
 struct FaceAtPlane {
@@ -41,13 +53,7 @@ const FaceAtPlane& faceAtPlane() {
     FaceAtPlane out;
     const DriveSetup d = rigidSetup();
     const impact::Clubhead head = d.club.head;
-    golfer::SwingEvent plane;
-    plane.direction = golfer::SwingEvent::Direction::Rising;
-    plane.earliest_s = downswingStart_s(d.schedule);
-    const double x0 = rig().pose.face_centre_m.x;
-    plane.witness = [x0](const golfer::GolferSystem& g, const SimTK::State& s) {
-      return g.faceCentre(s).x - x0;
-    };
+    golfer::SwingEvent plane = ballPlaneEvent();
     plane.on_event = [&](const golfer::GolferSystem& g, SimTK::State& s) {
       out.time_s = s.getTime();
       out.p_face = g.faceCentre(s);
@@ -138,13 +144,7 @@ TEST(ImpactImpulse, DoesTheWorkOfAnImpulseAndKeepsTheLoopClosed) {
   // velocities before and after): the kinetic energy must change by that.
   const DriveSetup d = rigidSetup();
   SimTK::State s;
-  golfer::SwingEvent plane;
-  plane.direction = golfer::SwingEvent::Direction::Rising;
-  plane.earliest_s = downswingStart_s(d.schedule);
-  const double x0 = rig().pose.face_centre_m.x;
-  plane.witness = [x0](const golfer::GolferSystem& gs, const SimTK::State& st) {
-    return gs.faceCentre(st).x - x0;
-  };
+  golfer::SwingEvent plane = ballPlaneEvent();
   plane.on_event = [&s](const golfer::GolferSystem&, SimTK::State& st) {
     s = st;  // the state at the ball plane, mid-downswing
     return true;

@@ -11,18 +11,13 @@
 #include "golfer/golfer.h"
 #include "golfer/skeleton.h"
 #include "shaft/shaft.h"
+#include "../common/default_golfer.h"
 
 namespace golfdrive::golfer {
 namespace {
 
-const shaft::RigidClub& club() {
-  static const shaft::RigidClub c{shaft::ClubDescription{}};
-  return c;
-}
-const AddressPose& address() {
-  static const AddressPose p = solveAddress(GolferParams{}, club(), AddressOptions{});
-  return p;
-}
+const shaft::RigidClub& club() { return test_support::defaultRigidClub(); }
+const AddressPose& address() { return test_support::defaultAddress(); }
 
 // Ground position of a hand's grip point and its orientation for q.
 SimTK::Transform handPose(const std::array<double, kNumCoords>& q, BodyIndex hand) {
