@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "../common/command_log.h"
+
 #include "shot_generator.h"
 
 namespace golfdrive {
@@ -16,25 +18,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path tempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("golfdrive_diagnose_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
+fs::path tempDir(const std::string& name) { return test_support::freshTempDir("diagnose", name); }
 int run(const std::string& args, const fs::path& log) {
-  const std::string cmd = std::string(GOLFDRIVE_BINARY) + " diagnose " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return test_support::runCommandToLog("diagnose", args, log);
 }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string slurp(const fs::path& p) { return test_support::slurpFile(p); }
 
 TEST(DiagnoseCli, WritesTheJsonOfTheIssueAndThePlots) {
   const fs::path dir = tempDir("cli");

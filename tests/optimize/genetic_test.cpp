@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "optim/optim.h"
+#include "../common/optimizer_test_support.h"
 
 using namespace golfdrive::optim;
 
@@ -27,15 +28,10 @@ double rastrigin(const std::vector<double>& x, int) {
   return s;
 }
 
-Box cube(int n, double lo, double hi) { return {std::vector<double>(n, lo), std::vector<double>(n, hi)}; }
+using test_support::cube;
 
 std::string scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "golfdrive_genetic_test";
-  std::filesystem::create_directories(dir);
-  const auto path = (dir / name).string();
-  std::remove(path.c_str());
-  std::remove((path + ".evaluations").c_str());
-  return path;
+  return test_support::freshCheckpointPath("golfdrive_genetic_test", name);
 }
 
 }  // namespace

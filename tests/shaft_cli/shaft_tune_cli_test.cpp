@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "../common/command_log.h"
+
 #include "scenarios/club_config.h"
 #include "scenarios/shaft_tasks.h"
 
@@ -19,25 +21,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path tempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("golfdrive_shaft_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
+fs::path tempDir(const std::string& name) { return test_support::freshTempDir("shaft_cli", name); }
 int run(const std::string& args, const fs::path& log) {
-  const std::string cmd = std::string(GOLFDRIVE_BINARY) + " shaft " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return test_support::runCommandToLog("shaft", args, log);
 }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string slurp(const fs::path& p) { return test_support::slurpFile(p); }
 
 const std::string kClubs = std::string(GOLFDRIVE_SOURCE_DIR) + "/scenarios/clubs/";
 
