@@ -294,9 +294,15 @@ std::optional<double> elementAt(const json& j, const std::string& key, std::size
 std::vector<std::optional<double>> keyNumbersOf(const std::string& results_path) {
   std::ifstream in(results_path);
   const json j = json::parse(in);
+  // An optimisation whose best swing struck nothing writes zeros for the
+  // strike's numbers (a real strike never has a clubhead speed of exactly
+  // 0): they are left empty, as a simulate run's nulls are.
+  const bool unstruck_optimum = j.value("task", "") == "optimize" && numberAt(j, "clubhead_speed_mph") == 0.0;
   std::vector<std::optional<double>> values;
   for (const auto& key : sweepKeyNames()) {
-    if (key == "tee_length_in") {
+    if (unstruck_optimum && key != "tee_length_in" && key != "cost" && key != "evaluations") {
+      values.push_back(std::nullopt);
+    } else if (key == "tee_length_in") {
       // An optimisation reports the ball's bottom above the ground.
       const auto height_in = numberAt(j, "tee_height_in");
       values.push_back(j.contains("tee_length_in") ? numberAt(j, key)
@@ -353,7 +359,7 @@ SweepRow runVariant(const SweepScenario& sweep, const SweepVariant& v, const Pre
   const bool same_text = record && record->value("variant_sha256", "") == p.sha256;
   if (options.resume && record && !same_text)
     throw InputError(p.dir + ": was run for another text of variant '" + v.name + "' (" + sweep.source_name +
-                     " or its base changed since); remove that folder or choose another --out");
+                     ", its base or --max-evals changed since); remove that folder or choose another --out");
   SweepRow row{v.name, {}, false};
   if (options.resume && same_text && record->value("finished", false) && fs::exists(results_path)) {
     row.values = keyNumbersOf(results_path);

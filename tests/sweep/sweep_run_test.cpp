@@ -161,5 +161,43 @@ TEST(SweepRun, ResumeKeepsAFinishedVariantAndRunsAnUnfinishedOne) {
   }
 }
 
+TEST(SweepRun, ResumedOptimizeVariantContinuesFromItsCheckpoints) {
+  const fs::path dir = test_support::freshTempDir("sweep", "optimize");
+  const std::string base = std::string(GOLFDRIVE_SOURCE_DIR) + "/scenarios/optimize_nominal.yaml";
+  const SweepScenario sweep = parseSweepScenario(
+      "name: one\ntask: sweep\nbase: " + base + "\nvariants:\n  - name: short_club\n"
+      "    set: {club.length_in: 44}\n",
+      "one.yaml", "");
+  SweepRunOptions options;
+  options.max_evaluations = 20;  // one CMA-ES generation: the test is about the files
+  const std::string out = (dir / "sweep").string();
+  const std::vector<SweepRow> first = runSweep(sweep, out, options);
+  const fs::path variant = dir / "sweep" / "short_club";
+  ASSERT_TRUE(fs::exists(variant / "global_stage.json"));
+  EXPECT_THAT(test_support::slurpFile(variant / "scenario.yaml"), HasSubstr("max_evals: 20"));
+  const auto stage_time = fs::last_write_time(variant / "global_stage.json");
+
+  // Killed after its global stage: no results, the record unfinished.
+  fs::remove(variant / "results.json");
+  std::string record = test_support::slurpFile(variant / "sweep_variant.json");
+  const std::string finished = "\"finished\": true";
+  ASSERT_NE(record.find(finished), std::string::npos);
+  record.replace(record.find(finished), finished.size(), "\"finished\": false");
+  std::ofstream(variant / "sweep_variant.json") << record;
+
+  options.resume = true;
+  const std::vector<SweepRow> resumed = runSweep(sweep, out, options);
+  EXPECT_FALSE(resumed[0].reused);
+  EXPECT_TRUE(fs::exists(variant / "results.json"));
+  EXPECT_EQ(fs::last_write_time(variant / "global_stage.json"), stage_time) << "the global stage ran again";
+  // The same optimisation: its best cost and evaluations come back.
+  const std::size_t cost = 14, evaluations = 15;
+  ASSERT_EQ(sweepKeyNames()[cost], "cost");
+  ASSERT_EQ(sweepKeyNames()[evaluations], "evaluations");
+  ASSERT_TRUE(first[0].values[cost] && resumed[0].values[cost]);
+  EXPECT_DOUBLE_EQ(*resumed[0].values[cost], *first[0].values[cost]);
+  EXPECT_EQ(*resumed[0].values[evaluations], *first[0].values[evaluations]);
+}
+
 }  // namespace
 }  // namespace golfdrive::scenarios
