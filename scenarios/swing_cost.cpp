@@ -234,7 +234,7 @@ SwingEvaluation SwingCost::evaluate(const std::vector<double>& x_in, int worker)
     if (m_setup.enforce_range_of_motion && f.joints_beyond_rom > 0) {
       r.level = CostLevel::RangeOfMotion;
       r.cost = kRomBase + 1e4 * f.joints_beyond_rom + 1e4 * std::min(r.rom_excess_sum, 50.0);
-    } else if (f.segment_intersections > 0) {
+    } else if (m_setup.enforce_segment_intersections && f.segment_intersections > 0) {
       r.level = CostLevel::SegmentIntersection;
       r.cost = kIntersectionBase + 1e4 * std::min(f.segment_intersections, 50) +
                1e4 * std::min(f.intersection_time_s, 10.0);

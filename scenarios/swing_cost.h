@@ -63,6 +63,9 @@ struct SwingOptimizationSetup {
   /// motion branch (the excess is still reported), to measure what the
   /// muscles could deliver if the joint limits were wider.
   bool enforce_range_of_motion = true;
+  /// Diagnostic switch, likewise: false skips the segment-intersection
+  /// branch (the pairs are still reported).
+  bool enforce_segment_intersections = true;
 };
 
 /// The setup of the thesis's nominal optimisation (Sec. 5.1): the default

@@ -24,7 +24,7 @@ struct OptimizeCliOptions {
   std::string scenario, out_dir, club_file = "scenarios/clubs/A1.yaml", algorithm;
   int threads = 1, max_evals = 0;
   long long seed = -1;
-  bool resume = false, no_local = false, ignore_rom = false;
+  bool resume = false, no_local = false, ignore_rom = false, ignore_intersections = false;
 };
 
 scenarios::SwingOptimizationSetup setupFor(const OptimizeCliOptions& o,
@@ -54,6 +54,7 @@ void runOptimize(const OptimizeCliOptions& o) {
   if (!o.algorithm.empty()) options.algorithm = o.algorithm;
   if (o.no_local) options.local_stage = false;
   if (o.ignore_rom) setup.enforce_range_of_motion = false;
+  if (o.ignore_intersections) setup.enforce_segment_intersections = false;
   const scenarios::OptimizeOutcome out =
       scenarios::runOptimization(setup, options, o.out_dir, o.resume, scenarios::consoleProgress());
   const scenarios::SwingEvaluation& b = out.best;
@@ -92,6 +93,8 @@ void addOptimizeCommand(CLI::App& app, int& exit_code) {
   cmd->add_flag("--no-local", o->no_local, "skip the pattern-search stage");
   cmd->add_flag("--ignore-range-of-motion", o->ignore_rom,
                 "diagnostic: skip the range-of-motion branch of the cost (not the thesis's cost)");
+  cmd->add_flag("--ignore-segment-intersections", o->ignore_intersections,
+                "diagnostic: skip the segment-intersection branch of the cost (not the thesis's cost)");
   cmd->callback([o, &exit_code] {
     runOptimize(*o);
     exit_code = 0;
