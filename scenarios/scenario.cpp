@@ -8,6 +8,7 @@
 #include "core/version.h"
 #include "scenarios/drive_config.h"
 #include "scenarios/flight_config.h"
+#include "scenarios/sweep_task.h"
 #include "scenarios/yaml_reader.h"
 
 namespace golfdrive::scenarios {
@@ -25,7 +26,12 @@ Scenario parse(const std::string& text, const std::string& source_name,
   s.sha256 = sha256Hex(text);
   s.name = root.text("name", "");
   s.description = root.text("description", "");
-  s.task = root.choice("task", {"flight", "simulate", "optimize"}, "flight");
+  s.task = root.choice("task", {"flight", "simulate", "optimize", "sweep"}, "flight");
+  if (s.task == "sweep") {
+    // A sweep reads and checks its own keys, its base and its variants.
+    s.sweep = std::make_shared<const SweepScenario>(parseSweepScenario(text, source_name, base_dir));
+    return s;
+  }
   s.seed = root.integer("seed", {0, 2147483647.0}, 1);
   s.flight = readFlightParams(root);
   if (s.task == "flight") s.launch = readLaunch(root.map("launch"));
@@ -41,6 +47,11 @@ Scenario parse(const std::string& text, const std::string& source_name,
 
 Scenario parseScenario(const std::string& text, const std::string& source_name) {
   return parse(text, source_name, "");
+}
+
+Scenario parseScenario(const std::string& text, const std::string& source_name,
+                       const std::string& base_dir) {
+  return parse(text, source_name, base_dir);
 }
 
 Scenario loadScenarioFile(const std::string& path) {

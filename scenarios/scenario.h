@@ -4,15 +4,17 @@
 /// validated with line numbers, then immutable for the run.
 ///
 ///   name, description            free text
-///   task: flight | simulate | optimize   (sweep follows)
+///   task: flight | simulate | optimize | sweep
 ///   seed: 1                      recorded in results
 ///   launch: {...}                task flight: the launch conditions
 ///   golfer, club, schedule, tee, task simulate: the drive (drive_config.h)
 ///   impact, swing, outputs
 ///   optimize: {...}              task optimize: the drive's sections plus the
 ///                                optimiser's (optimize_task.h)
+///   base, variants, ...          task sweep: see sweep_task.h
 ///   ball, weather, flight        see flight_config.h
 
+#include <memory>
 #include <string>
 
 #include "ballflight/ballflight.h"
@@ -21,6 +23,8 @@
 #include "scenarios/optimize_task.h"
 
 namespace golfdrive::scenarios {
+
+struct SweepScenario;  // sweep_task.h
 
 struct Scenario {
   std::string source_name;   ///< file path, or "<embedded>/..." for the default
@@ -34,6 +38,7 @@ struct Scenario {
   DriveSetup drive;                 ///< tasks simulate and optimize (flight params included)
   OptimizeOptions optimize;         ///< task optimize
   ScheduleSpaceOptions optimize_space;  ///< task optimize: the variables' extras
+  std::shared_ptr<const SweepScenario> sweep;  ///< task sweep (sweep_task.h)
 };
 
 Scenario loadScenarioFile(const std::string& path);
@@ -42,6 +47,10 @@ Scenario loadScenarioFile(const std::string& path);
 /// and for task optimize the extra variables of its optimize: section.
 SwingOptimizationSetup optimizationSetup(const Scenario& s);
 Scenario parseScenario(const std::string& text, const std::string& source_name);
+/// Scenario text whose FILE paths are relative to `base_dir` (a sweep's
+/// variant: the base's text with its overrides, in the base's folder).
+Scenario parseScenario(const std::string& text, const std::string& source_name,
+                       const std::string& base_dir);
 
 /// The default scenario compiled into the program (the README's first
 /// command runs it): scenarios/nominal_drive.yaml.

@@ -5,6 +5,7 @@
 #include "scenarios/drive_report.h"
 #include "scenarios/flight_tasks.h"
 #include "scenarios/scenario.h"
+#include "scenarios/sweep_task.h"
 #include "core/version.h"
 
 namespace golfdrive::cli {
@@ -15,9 +16,11 @@ void addRunCommand(CLI::App& app, int& exit_code) {
       "run", "run a scenario file (default: the embedded nominal scenario) and write its results");
   auto scenario_path = std::make_shared<std::string>();
   auto out_dir = std::make_shared<std::string>("results/nominal");
+  auto resume = std::make_shared<bool>(false);
   cmd->add_option("scenario", *scenario_path, "scenario YAML file")->check(CLI::ExistingFile);
   cmd->add_option("--out", *out_dir, "output directory")->capture_default_str();
-  cmd->callback([scenario_path, out_dir, &exit_code] {
+  cmd->add_flag("--resume", *resume, "task sweep: keep finished variants, continue unfinished optimisations");
+  cmd->callback([scenario_path, out_dir, resume, &exit_code] {
     const scenarios::Scenario s = scenario_path->empty()
                                       ? scenarios::embeddedDefaultScenario()
                                       : scenarios::loadScenarioFile(*scenario_path);
@@ -32,6 +35,12 @@ void addRunCommand(CLI::App& app, int& exit_code) {
                                                   scenarios::consoleProgress());
       std::cout << "golfdrive run: " << out.evaluations << " evaluations, best cost " << out.cost
                 << "; wrote " << *out_dir << "/results.json, history.csv, schedule.yaml\n";
+    } else if (s.task == "sweep") {
+      scenarios::SweepRunOptions options;  // golfdrive sweep adds --threads and --max-evals
+      options.resume = *resume;
+      options.progress = scenarios::consoleProgress();
+      options.log = &std::cout;
+      scenarios::runSweep(*s.sweep, *out_dir, options);
     } else {
       scenarios::runFlightScenario(s, *out_dir);
     }
