@@ -10,11 +10,13 @@
 //
 // Cost: Eq. 3.6 -- face centre at the ball's back at ball-centre height,
 // no shaft lean (butt X = face X), trail elbow at its target, shaft at the
-// head's lie -- with distances weighted 100 m^-2 (1 cm counts as 0.1 rad),
-// plus two terms the thesis leaves to its genetic search: each
-// hand's grip line runs down the shaft (1 + cos of its angle with the
-// shaft-up axis), and a small pull (1e-3 rad^-2) toward the guess (Table 3.3),
-// which picks one pose from the remaining family of exact solutions.
+// head's lie -- with distances weighted 1e4 m^-2 (1 mm counts as 0.1 rad)
+// and the lie term weak (AddressOptions::lie_weight: Table 3.3's posture
+// holds a driver flatter than its lie), plus two terms the thesis leaves to
+// its genetic search: each hand's grip line runs down the shaft (1 + cos of
+// its angle with the shaft-up axis), and a pull toward the guess (Table
+// 3.3's angles), which picks the thesis's posture from the remaining family
+// of exact solutions.
 // Derivatives by central differences, the Lagrangian's Hessian included:
 // the family of near-optimal poses makes quasi-Newton updates crawl.
 #include <IpIpoptApplication.hpp>
@@ -40,8 +42,7 @@ using SimTK::Vec3;
 
 constexpr int kNumVars = 24, kNumCons = 6;
 constexpr int kH = 12, kLeadAdj = 13, kTrailAdj = 16, kFace = 19, kLie = 22, kLean = 23;
-constexpr double kPositionWeight = 100.0, kGripWeight = 0.3, kGuessWeight = 1e-2,
-                 kOffsetWeight = 1.0;
+constexpr double kPositionWeight = 1e4, kOffsetWeight = 1.0;
 // A golf grip lays the shaft diagonally across palm and fingers, from the
 // heel pad to the index finger: about 30 deg from the hand's long axis
 // toward the thumb, in the palm plane.
@@ -101,12 +102,12 @@ public:
                                   std::pow(e.face[1] - ball_centre_y, 2) +
                                   std::pow(e.butt[0] - e.face[0], 2)) +
                std::pow(q[kTrailElbowFlexExt] - m_o.elbow_target_rad, 2) +
-               std::pow(e.lie - m_club.lie_rad, 2);
+               m_o.lie_weight * std::pow(e.lie - m_club.lie_rad, 2);
     // Each hand's grip line down the shaft.
     const Vec3 d_hand(0, -std::cos(kGripLineAngle), std::sin(kGripLineAngle));
-    J += kGripWeight * (2.0 + SimTK::dot(e.X_GLeadHand.R() * d_hand, shaft_up) +
+    J += m_o.grip_line_weight * (2.0 + SimTK::dot(e.X_GLeadHand.R() * d_hand, shaft_up) +
                         SimTK::dot(e.X_GTrailHand.R() * d_hand, shaft_up));
-    for (int c = 1; c < kNumCoords; ++c) J += kGuessWeight * std::pow(q[c] - m_guess.q[c], 2);
+    for (int c = 1; c < kNumCoords; ++c) J += m_o.table33_weight * std::pow(q[c] - m_guess.q[c], 2);
     J += kOffsetWeight * ((adj.lead_shoulder_offset).normSqr() + adj.trail_shoulder_offset.normSqr() +
                           std::pow(x[kH] - 0.5, 2));
     e.cost = J;
@@ -312,6 +313,9 @@ AddressPose solveAddress(const GolferParams& gp, const shaft::ClubModel& club,
   if (!(o.pelvis_height_min > 0.2 && o.pelvis_height_min <= o.pelvis_height_max &&
         o.pelvis_height_max < 0.7))
     throw InputError("address: pelvis height bounds must satisfy 0.2 < min <= max < 0.7");
+  for (double w : {o.lie_weight, o.grip_line_weight, o.table33_weight})
+    if (!(w >= 0.0 && w <= 100.0))
+      throw InputError("address: lie_weight, grip_line_weight and table33_weight must be in [0, 100]");
   // Debian's sequential MUMPS (Ipopt's linear solver) keeps global state:
   // one address solve at a time.
   static std::mutex ipopt_mutex;

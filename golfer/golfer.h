@@ -178,6 +178,18 @@ struct AddressOptions {
   double elbow_target_rad = -0.349;  ///< trail elbow ≈ 20 deg flexion
   double max_shoulder_adjust_m = 0.030;
   double pelvis_height_min = 0.40, pelvis_height_max = 0.55;  ///< h, fraction of height
+  /// Weights of Eq. 3.6's soft terms and of the two terms that pick one
+  /// pose from the family of exact solutions (golfer/address.cpp). Eq. 3.6
+  /// holds the club "at approximately its lie"; Table 3.3's posture (arms
+  /// hanging below the shoulders, h = 0.5) puts this model's lead hand
+  /// 0.82 m above the ground, which holds a 46 in driver at about 47 deg,
+  /// so the lie term is weak and Table 3.3's angles hold the posture.
+  /// With lie_weight 1 the golfer instead rises to h = 0.55 with the arms
+  /// raised 0.9 rad, and no schedule returns the face to the ball at
+  /// speed (docs/golfer.md, "Address pose").
+  double lie_weight = 0.01;        ///< rad^-2, on (lie - head lie)^2
+  double grip_line_weight = 0.03;  ///< on each hand's grip line along the shaft
+  double table33_weight = 1.0;     ///< rad^-2, on each angle's distance from Table 3.3
   double tolerance = 1e-10;          ///< Ipopt tol
   int max_iterations = 300;
 };

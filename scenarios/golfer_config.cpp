@@ -35,6 +35,9 @@ GolferConfig readGolferConfig(const YamlMap& root) {
         mmToM(a->number("max_shoulder_adjust_mm", {0, 60}, mToMm(o.max_shoulder_adjust_m)));
     o.pelvis_height_min = a->number("pelvis_height_min", {0.3, 0.6}, o.pelvis_height_min);
     o.pelvis_height_max = a->number("pelvis_height_max", {0.3, 0.6}, o.pelvis_height_max);
+    o.lie_weight = a->number("lie_weight", {0, 100}, o.lie_weight);
+    o.grip_line_weight = a->number("grip_line_weight", {0, 100}, o.grip_line_weight);
+    o.table33_weight = a->number("table33_weight", {0, 100}, o.table33_weight);
     if (o.pelvis_height_min > o.pelvis_height_max)
       a->fail("pelvis_height_min", "must not exceed pelvis_height_max");
     a->finish();

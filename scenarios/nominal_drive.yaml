@@ -4,16 +4,16 @@
 # still air at sea level. Everything is inline so the embedded copy needs
 # no other file.
 #
-# Schedule provenance: a short search, not the optimised schedule of issue
-# "optimal control": golfdrive optimize (CMA-ES then pattern search, seed 1,
-# 1463 evaluations, rigid club, Sec. 3.5 cost with the range-of-motion
-# branch switched off) found this as its best struck swing. The tee offsets
-# put the ball where this swing's face centre passes the thesis's ball
-# window (Sec. 3.5.3), as `golfdrive window` reports:
-#   t = 1.0370 s, clubhead 60.4 mph: ball_x_offset_mm 388.9, ball_z_offset_mm -139.0
-# (the ball sits at its tee height, 7.9 mm below a centre-face strike there).
+# Schedule provenance: scenarios/schedules/optimised_nominal.yaml (its
+# header gives the searches): golfdrive optimize under the thesis's full
+# Sec. 3.5 cost, a feasible swing but not yet the elite drive of issue
+# "optimal control". The tee offsets put the ball where this swing's face
+# centre passes the thesis's ball window (Sec. 3.5.3), as `golfdrive window`
+# reports:
+#   t = 1.1259 s, clubhead 82.8 mph: ball_x_offset_mm 308.4, ball_z_offset_mm 18.7
+# (the ball sits at its tee height, 5.6 mm below a centre-face strike there).
 name: nominal_drive
-description: Default golfer, driver A1 (rigid), 4 in tee; schedule from a short documented search
+description: Default golfer, driver A1 at 46 in (rigid), 4 in tee; optimised schedule (feasible, not yet elite)
 task: simulate
 seed: 1
 golfer:
@@ -33,7 +33,7 @@ golfer:
 club:
   name: thesis driver A1 (representative), rigid
   model: rigid
-  length_in: 45.75                 # Table 4.2
+  length_in: 46                    # Sec. 5.1: A1 length-scaled to 46 in (Table 4.2: 45.75)
   grip_mass_g: 50
   grip_length_in: 10.5
   butt_counterweight_g: 8          # thesis Sec. 4.1.3
@@ -51,36 +51,36 @@ club:
     loft_deg: 10.5                 # Table 4.2
     mass_g: 204.35                 # chosen for swingweight D3
 schedule:
-  pelvis_bs_off_s: 0.587059
-  pelvis_ds_off_s: 1.076900
-  torso_bs_off_s: 0.765043
-  torso_ds_off_s: 1.076244
-  shoulder_bs_off_s: 0.610926
-  shoulder_ds_on_s: 0.951545
-  shoulder_ds_off_s: 0.984071
-  elbow_bs_on_s: 0.287817
-  elbow_bs_off_s: 0.292093
-  elbow_ds_on_s: 0.679771
-  elbow_ds_off_s: 1.003723
-  forearm_bs_on_s: 0.043101
-  forearm_bs_off_s: 0.552821
-  forearm_ds_on_s: 1.017712
-  forearm_ds_off_s: 1.079020
-  wrist_bs_on_s: 0.063769
-  wrist_bs_off_s: 0.480476
-  wrist_ds_on_s: 0.876631
-  wrist_ds_off_s: 1.318822
-  lead_ratio_bs: 1.094437
-  lead_ratio_ds: 0.755798
-  trail_ratio_bs: 0.790350
-  trail_ratio_ds: 0.999940
-  pelvis_mfg_on_s: 0.871653
-  pelvis_mfg_off_s: 1.133125
-schedule_provenance: short search (golfdrive optimize, CMA-ES + pattern search, seed 1, 1463 evaluations, range-of-motion branch off); not the optimised nominal
+  pelvis_bs_off_s: 0.736046
+  pelvis_ds_off_s: 1.067095
+  torso_bs_off_s: 0.792170
+  torso_ds_off_s: 0.999632
+  shoulder_bs_off_s: 0.827311
+  shoulder_ds_on_s: 0.846727
+  shoulder_ds_off_s: 1.135354
+  elbow_bs_on_s: 0.454751
+  elbow_bs_off_s: 0.461857
+  elbow_ds_on_s: 1.041464
+  elbow_ds_off_s: 1.070360
+  forearm_bs_on_s: 0.072433
+  forearm_bs_off_s: 0.203845
+  forearm_ds_on_s: 0.891962
+  forearm_ds_off_s: 1.009886
+  wrist_bs_on_s: 0.186016
+  wrist_bs_off_s: 0.315705
+  wrist_ds_on_s: 1.139462
+  wrist_ds_off_s: 1.143058
+  lead_ratio_bs: 1.141661
+  lead_ratio_ds: 0.759872
+  trail_ratio_bs: 1.060395
+  trail_ratio_ds: 0.983729
+  pelvis_mfg_on_s: 0.754833
+  pelvis_mfg_off_s: 0.959654
+schedule_provenance: golfdrive optimize, thesis Sec. 3.5 cost (scenarios/schedules/optimised_nominal.yaml); feasible, not yet elite
 tee:
   length_in: 4
-  ball_x_offset_mm: 388.9
-  ball_z_offset_mm: -139.0
+  ball_x_offset_mm: 308.4
+  ball_z_offset_mm: 18.7
 impact:
   model: petersen_mcphee_adjusted
 swing:

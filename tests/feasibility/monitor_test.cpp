@@ -100,7 +100,7 @@ TEST(FeasibilityGround, LoweringThePelvisDigsTheHeadInByTheLowering) {
 }
 
 // The lead arm raised forward and swung across the chest (flexion 52 deg,
-// horizontal adduction 69 deg, both inside their ranges): the forearm
+// horizontal adduction 80 deg, both inside their ranges): the forearm
 // passes through the chest (30 mm of overlap).
 TEST(FeasibilityIntersection, ALeadForearmThroughTheChestIsCaughtAndTimed) {
   GolferSystem g(GolferParams{}, club(), address(), ActivationSchedule{}, SwingSettings{});
@@ -109,7 +109,7 @@ TEST(FeasibilityIntersection, ALeadForearmThroughTheChestIsCaughtAndTimed) {
   const auto pose = [&](double t, bool forced) {
     g.state().setTime(t);
     setQ(g, kLeadShoulderFlexExt, forced ? -0.9 : q0[kLeadShoulderFlexExt]);
-    setQ(g, kLeadShoulderAddAbd, forced ? -1.2 : q0[kLeadShoulderAddAbd]);
+    setQ(g, kLeadShoulderAddAbd, forced ? -1.4 : q0[kLeadShoulderAddAbd]);
     g.system().realize(g.state(), SimTK::Stage::Velocity);
     m.observe(g, g.state());
   };
@@ -184,11 +184,12 @@ TEST(FeasibilitySwing, Table44ReportIsFiniteAndFlagsTheKnownExcursions) {
   // steps that land on a phase end).
   EXPECT_GT(r.steps_observed, 0.8 * run.result.steps);
   EXPECT_LE(r.steps_observed, run.result.steps);
-  // docs/golfer.md: the lead wrist reaches +1.0 rad of radial deviation
-  // (limit +30 deg = 0.52 rad) and the torso 1.98 rad (limit 60 deg).
+  // docs/golfer.md: the lead wrist reaches +0.96 rad of radial deviation
+  // (limit +30 deg = 0.52 rad) and the torso 1.86 rad (limit 60 deg) in the
+  // follow-through.
   const auto rom = rangeOfMotion();
-  EXPECT_NEAR(r.rom_excess[kLeadWristUlnRad], 1.0 - rom[kLeadWristUlnRad].second, 0.1);
-  EXPECT_NEAR(r.rom_excess[kTorsoRotation], 1.98 - rom[kTorsoRotation].second, 0.1);
+  EXPECT_NEAR(r.rom_excess[kLeadWristUlnRad], 0.96 - rom[kLeadWristUlnRad].second, 0.1);
+  EXPECT_NEAR(r.rom_excess[kTorsoRotation], 1.86 - rom[kTorsoRotation].second, 0.1);
   EXPECT_GE(r.joints_beyond_rom, 2);
   EXPECT_FALSE(r.feasible());
   // Each pair's contact lasts a positive time within the swing.

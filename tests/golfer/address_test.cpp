@@ -16,19 +16,26 @@ void expectGoodAddress(const AddressPose& p, const AddressOptions& o, double lie
   EXPECT_LE(p.closure_error_m, 1e-9);
   EXPECT_LT(p.solve_time_s, 1.0);
   // Face centre behind the ball at its centre height (1 mm), shaft not leaning
-  // (0.5 deg), club near its lie (3 deg: with a long club on a high tee
-  // the hands cannot rise enough at the 35 deg torso tilt and the soft lie
-  // term of Eq. 3.6 gives way, 2.4 deg at 48 in / 4 in), trail elbow at its 20 deg target (0.05 rad).
+  // (0.5 deg), trail elbow at its 20 deg target (0.05 rad). The club is held
+  // flatter than its lie, with the toe up: Table 3.3's posture (arms
+  // hanging below the shoulders, h = 0.5) puts this skeleton's lead grip
+  // point 0.82 m above the ground, which holds a 44-48 in driver at
+  // 43-49 deg (the head's lie is 58 deg); the weak lie term of Eq. 3.6
+  // (AddressOptions::lie_weight) gives way to it. 40-55 deg is the band a
+  // driver's shaft makes with the ground at address when the hands hang
+  // below the shoulders.
   EXPECT_NEAR(p.face_centre_m.x, o.ball_x_m - o.ball_radius_m, 1e-3);
   EXPECT_NEAR(p.face_centre_m.y, o.tee_height_m + o.ball_radius_m, 1e-3);
   EXPECT_LT(std::abs(p.shaft_lean_rad), units::degToRad(0.5));
-  EXPECT_NEAR(p.lie_rad, lie_rad, units::degToRad(3.0));
+  EXPECT_GT(p.lie_rad, units::degToRad(40.0));
+  EXPECT_LT(p.lie_rad, std::min(lie_rad, units::degToRad(55.0)));
   EXPECT_NEAR(p.q[kTrailElbowFlexExt], o.elbow_target_rad, 0.05);
   for (int c = 1; c < kNumCoords; ++c) {
     EXPECT_GE(p.q[c], jointTable()[c].min);
     EXPECT_LE(p.q[c], jointTable()[c].max);
   }
-  EXPECT_LE(std::abs(p.lead_shoulder_offset_m.x), o.max_shoulder_adjust_m + 1e-9);
+  // Ipopt may sit on a bound within its bound relaxation (1e-8 relative).
+  EXPECT_LE(std::abs(p.lead_shoulder_offset_m.x), o.max_shoulder_adjust_m + 1e-7);
 }
 
 TEST(Address, ConvergesOverClubLengthAndTeeHeightGrid) {
@@ -51,9 +58,12 @@ TEST(Address, ConvergesOverClubLengthAndTeeHeightGrid) {
 
 TEST(Address, LooksLikeTable33) {
   // Table 3.3 (46 in club, 4 in tee) in this model's conventions: every
-  // angle has Table 3.3's sign where Table 3.3 is clearly off zero, and lies
-  // within 0.6 rad of it (the thesis's segment dimensions differ, see
-  // docs/golfer.md); shoulder offsets and h are inside their bounds.
+  // angle within 0.1 rad of it. The solve pulls toward Table 3.3's angles
+  // (AddressOptions::table33_weight) while the loop closure, the face at the
+  // ball and the trail elbow's 20 deg target must hold exactly, so what is
+  // tested is that Table 3.3's posture closes the loop in this skeleton
+  // with small shoulder adjustments (measured: largest departure 0.07 rad,
+  // lead shoulder adduction).
   shaft::ClubDescription d;
   d.length_m = units::inToM(46.0);
   const shaft::RigidClub club(d);
@@ -65,14 +75,9 @@ TEST(Address, LooksLikeTable33) {
   for (int c = 1; c < kNumCoords; ++c) {
     SCOPED_TRACE(jointTable()[c].name);
     std::printf("  %-26s model %6.2f  Table 3.3 %6.2f rad\n", jointTable()[c].name, p.q[c], t.q[c]);
-    if (c == kTrailWristUlnRad || c == kTrailWristFlexExt) continue;  // see below
-    EXPECT_NEAR(p.q[c], t.q[c], 0.6);
-    if (std::abs(t.q[c]) > 0.15) EXPECT_GT(p.q[c] * t.q[c], 0.0);
+    EXPECT_NEAR(p.q[c], t.q[c], 0.1);
   }
-  // The trail wrist's two angles are where this model departs most: its
-  // grip-line term sets the trail hand on the shaft (docs/golfer.md).
-  EXPECT_NEAR(p.q[kTrailWristUlnRad], t.q[kTrailWristUlnRad], 0.5);
-  EXPECT_NEAR(p.q[kTrailWristFlexExt], t.q[kTrailWristFlexExt], 0.5);
+  EXPECT_NEAR(p.pelvis_height_fraction, t.pelvis_height_fraction, 0.03);
 }
 
 }  // namespace

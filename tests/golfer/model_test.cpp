@@ -271,7 +271,10 @@ TEST(Swing, WithoutMusclesGravityAloneConservesEnergy) {
   EXPECT_EQ(r.active_work_J, 0.0);
   EXPECT_EQ(r.passive_work_J, 0.0);
   const double ke_end = r.rows.back()[column(r, "kinetic_energy_J")];
-  EXPECT_GT(ke_end, 1.0);  // the arms, trunk and club really sag
+  // The arms, trunk and club really sag: about 1 J in 0.4 s with the arms
+  // hanging nearly below the shoulders (Table 3.3's address; 2-3 J from the
+  // earlier raised-arm address), far above the drift bound below.
+  EXPECT_GT(ke_end, 0.5);
   EXPECT_LT(std::abs(r.energy_end_J - r.energy_start_J), 1e-4 * ke_end);
   std::printf("  gravity alone: KE after 0.4 s %.2f J, KE + PE drift %.1e J\n", ke_end,
               r.energy_end_J - r.energy_start_J);

@@ -21,21 +21,6 @@ SwingCost& sharedCost() {
   return cost;
 }
 
-// The same setup with the range-of-motion branch off: what
-// scenarios/schedules/optimised_nominal.yaml was optimised for (its header:
-// no schedule found clears the joint ranges, docs/optimize.md).
-SwingOptimizationSetup diagnosticSetup() {
-  SwingOptimizationSetup s = nominalSetup(
-      loadClubFile(std::string(GOLFDRIVE_SOURCE_DIR) + "/scenarios/clubs/A1.yaml").description);
-  s.enforce_range_of_motion = false;
-  return s;
-}
-
-SwingCost& diagnosticCost() {
-  static SwingCost cost(diagnosticSetup(), 1);
-  return cost;
-}
-
 std::vector<double> optimisedNominal(const SwingCost& cost) {
   return cost.space().toVector(
       loadScheduleFile(std::string(GOLFDRIVE_SOURCE_DIR) + "/scenarios/schedules/optimised_nominal.yaml"));
@@ -60,12 +45,13 @@ TEST(SwingCost, LevelsLeaveNoOverlap) {
 }
 
 // The optimised nominal schedule strikes the ball inside the window with a
-// swing free of segment intersections and ground contact; Table 4.4 (the
+// swing inside every joint's range of motion and free of segment
+// intersections and ground contact (the thesis's full cost); Table 4.4 (the
 // thesis's schedule for its own joint definitions) is infeasible in this
-// model (docs/golfer.md: 13 segment pairs intersect from 0.94 s). The
-// feasible swing must cost less.
+// model (its torso and wrists pass their ranges in the follow-through,
+// docs/golfer.md). The feasible swing must cost less.
 TEST(SwingCost, FeasibleSwingBeatsInfeasibleOne) {
-  SwingCost& cost = diagnosticCost();
+  SwingCost& cost = sharedCost();
   const SwingEvaluation good = cost.evaluate(optimisedNominal(cost), 0);
   const SwingEvaluation t44 = cost.evaluate(cost.space().toVector(golfer::ActivationSchedule{}), 0);
   ASSERT_EQ(good.level, CostLevel::Feasible) << good.failure;

@@ -99,10 +99,10 @@ TEST(YamlErrors, WeatherBlockGivesDensity) {
 
 TEST(YamlErrors, EmbeddedDefaultIsValid) {
   // The nominal drive: self-contained (no file references), task simulate,
-  // driver A1's 45.75 in on a 4 in tee.
+  // driver A1 length-scaled to 46 in (thesis Sec. 5.1) on a 4 in tee.
   const Scenario s = embeddedDefaultScenario();
   EXPECT_EQ(s.name, "nominal_drive");
   EXPECT_EQ(s.task, "simulate");
-  EXPECT_NEAR(s.drive.club.length_m, 45.75 * 0.0254, 1e-12);
+  EXPECT_NEAR(s.drive.club.length_m, 46 * 0.0254, 1e-12);
   EXPECT_NEAR(s.drive.tee.length_m, 4 * 0.0254, 1e-12);
 }
