@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -146,6 +147,9 @@ OptimizeOptions readOptimizeOptions(const YamlMap& m, ScheduleSpaceOptions& spac
   o.local_stage = m.boolean("local_stage", o.local_stage);
   o.max_evaluations = m.integer("max_evals", {20, 1e7}, o.max_evaluations);
   o.global_share = m.number("global_share", {0.05, 1.0}, o.global_share);
+  o.explore_share = m.number("explore_share", {0.0, 0.9}, o.explore_share);
+  o.restarts = m.integer("restarts", {1, 100}, o.restarts);
+  o.explore_rounds = m.integer("explore_rounds", {1, 10}, o.explore_rounds);
   o.seed = static_cast<unsigned long long>(m.integer("seed", {0, 2147483647}, int(o.seed)));
   o.threads = m.integer("threads", {1, 256}, o.threads);
   o.population = m.integer("population", {0, 100000}, o.population);
@@ -165,6 +169,56 @@ OptimizeOptions readOptimizeOptions(const YamlMap& m, ScheduleSpaceOptions& spac
   m.finish();
   return o;
 }
+
+namespace {
+
+/// The algorithms' default populations as optim uses them: CMA-ES
+/// 4 + 3 ln n (Hansen 2016), the GA max(20, 2n).
+int defaultPopulation(const std::string& algorithm, std::size_t n) {
+  return algorithm == "cmaes" ? 4 + int(3.0 * std::log(double(n))) : std::max(20, 2 * int(n));
+}
+
+/// One global round (CMA-ES or the GA) from x0 over the whole box, or the
+/// finished round's record when resuming (round files: ROUND_stage.json
+/// when done, checkpoint_ROUND.json while running).
+optim::MinimizeResult globalRound(const optim::WorkerObjective& f, const std::vector<double>& x0,
+                                  const optim::Box& box, const OptimizeOptions& o,
+                                  unsigned long long seed, int budget, const std::string& out_dir,
+                                  const std::string& round, bool resume,
+                                  const optim::ProgressCallback& report) {
+  optim::MinimizeResult r;
+  const std::string done = out_dir + "/" + round + "_stage.json";
+  if (resume && loadStage(done, r)) return r;
+  const std::string checkpoint = out_dir + "/checkpoint_" + round + ".json";
+  const bool resume_round = resume && std::filesystem::exists(checkpoint);
+  if (o.algorithm == "cmaes") {
+    optim::CmaesOptions c;
+    c.population = o.population;
+    c.initial_step = o.initial_step;
+    c.seed = seed;
+    c.max_evaluations = budget;
+    c.threads = o.threads;
+    c.checkpoint_path = checkpoint;
+    c.resume = resume_round;
+    c.tolerance_f = 1e-3;  // yd: a generation within a thousandth of a yard has converged
+    c.tolerance_x = 1e-5;
+    r = optim::minimizeCmaes(f, x0, box, c, report);
+  } else {
+    optim::GeneticOptions g;
+    g.population = o.population;
+    g.mutation_scale = o.initial_step;
+    g.seed = seed;
+    g.max_evaluations = budget;
+    g.threads = o.threads;
+    g.checkpoint_path = checkpoint;
+    g.resume = resume_round;
+    r = optim::minimizeGenetic(f, x0, box, g, report);
+  }
+  writeFileAtomically(done, stageJson(r).dump() + "\n");
+  return r;
+}
+
+}  // namespace
 
 OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const OptimizeOptions& o,
                                 const std::string& out_dir, bool resume,
@@ -201,48 +255,74 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
     progress(p);
   };
 
-  // Global stage.
-  const std::vector<double> x0 = space.toVector(
+  // Rounds of the global stage (optimize_task.h, OptimizeOptions::explore_share,
+  // explore_rounds and restarts): exploration rounds on the cost without the
+  // range-of-motion and intersection branches, then restarts on the
+  // thesis's cost, each from the best point so far. Only thesis-cost rounds
+  // compete for the answer.
+  std::vector<double> x_start = space.toVector(
       setup.start, {setup.space.tee_height, setup.address.tee_height_m});
   const int global_budget = o.local_stage ? int(o.max_evaluations * o.global_share) : o.max_evaluations;
-  optim::MinimizeResult global;
-  const std::string global_done = out_dir + "/global_stage.json";
-  stage_name = "global";
-  if (!(resume && loadStage(global_done, global))) {
-    const std::string checkpoint = out_dir + "/checkpoint_global.json";
-    const bool resume_stage = resume && std::filesystem::exists(checkpoint);
-    if (o.algorithm == "cmaes") {
-      optim::CmaesOptions c;
-      c.population = o.population;
-      c.initial_step = o.initial_step;
-      c.seed = o.seed;
-      c.max_evaluations = global_budget;
-      c.threads = o.threads;
-      c.checkpoint_path = checkpoint;
-      c.resume = resume_stage;
-      c.tolerance_f = 1e-3;  // yd: a generation within a thousandth of a yard has converged
-      c.tolerance_x = 1e-5;
-      global = optim::minimizeCmaes(f, x0, space.box(), c, report);
-    } else {
-      optim::GeneticOptions g;
-      g.population = o.population;
-      g.mutation_scale = o.initial_step;
-      g.seed = o.seed;
-      g.max_evaluations = global_budget;
-      g.threads = o.threads;
-      g.checkpoint_path = checkpoint;
-      g.resume = resume_stage;
-      global = optim::minimizeGenetic(f, x0, space.box(), g, report);
+  // A round needs a few generations to say anything: an exploration stage
+  // below 4n evaluations is skipped, and full-cost rounds get 4n or more.
+  const int explore_raw = int(global_budget * o.explore_share);
+  const int explore_budget = explore_raw >= 4 * int(space.size()) ? explore_raw : 0;
+  std::vector<std::pair<std::string, optim::MinimizeResult>> rounds;
+  if (explore_budget > 0) {
+    SwingOptimizationSetup explore_setup = setup;
+    explore_setup.enforce_range_of_motion = false;
+    explore_setup.enforce_segment_intersections = false;
+    SwingCost explore_cost(explore_setup, o.threads);
+    const optim::WorkerObjective fe = [&](const std::vector<double>& x, int worker) {
+      const SwingEvaluation e = explore_cost.evaluate(x, worker);
+      details.add(x, detailOf(e));
+      return e.cost;
+    };
+    // Independent rounds from the start point, each with another seed and
+    // twice the previous population (IPOP-CMA-ES, Auger & Hansen 2005): which
+    // basin one search falls into depends on its seed, a larger population
+    // smooths the landscape; the best round's point starts the full cost.
+    const std::vector<double> x_first = x_start;
+    double f_explore = 1e300;
+    const int n_explore = std::max(1, o.explore_rounds);
+    for (int k = 0; k < n_explore; ++k) {
+      const std::string round = k == 0 ? "explore" : "explore" + std::to_string(k + 1);
+      stage_name = round;
+      OptimizeOptions ok = o;
+      ok.population = (o.population > 0 ? o.population : defaultPopulation(o.algorithm, space.size())) << k;
+      const int budget = (explore_budget - (evaluations_before)) / (n_explore - k);
+      rounds.emplace_back(round, globalRound(fe, x_first, space.box(), ok, o.seed + 100ull * k, budget,
+                                             out_dir, round, resume, report));
+      evaluations_before += rounds.back().second.evaluations;
+      const optim::MinimizeResult& r = rounds.back().second;
+      if (!r.x_best.empty() && r.f_best < f_explore) {
+        f_explore = r.f_best;
+        x_start = space.repair(r.x_best);
+      }
     }
-    writeFileAtomically(global_done, stageJson(global).dump() + "\n");
   }
-  evaluations_before = global.evaluations;
+  std::vector<double> x_best = space.repair(x_start);
+  double f_best = 1e300;
+  // As many rounds as get 4n evaluations each (at least one).
+  const int restarts = std::clamp((global_budget - evaluations_before) / (4 * int(space.size())), 1,
+                                  std::max(1, o.restarts));
+  for (int k = 0; k < restarts; ++k) {
+    const int budget = (global_budget - evaluations_before) / (restarts - k);
+    // The first round keeps the stage files of a single-round run.
+    const std::string round = k == 0 ? "global" : "global" + std::to_string(k + 1);
+    stage_name = round;
+    rounds.emplace_back(round, globalRound(f, x_best, space.box(), o, o.seed + 1000ull * k, budget,
+                                           out_dir, round, resume, report));
+    evaluations_before += rounds.back().second.evaluations;
+    if (rounds.back().second.f_best <= f_best) {
+      f_best = rounds.back().second.f_best;
+      x_best = space.repair(rounds.back().second.x_best);
+    }
+  }
 
   // Local stage: pattern search in the thesis's box around the global best.
   optim::MinimizeResult local;
-  std::vector<double> x_best = space.repair(global.x_best);
-  double f_best = global.f_best;
-  if (o.local_stage && o.max_evaluations - global.evaluations > 2 * int(space.size())) {
+  if (o.local_stage && o.max_evaluations - evaluations_before > 2 * int(space.size())) {
     const std::string local_done = out_dir + "/local_stage.json";
     stage_name = "local";
     if (!(resume && loadStage(local_done, local))) {
@@ -250,7 +330,7 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
       optim::PatternSearchOptions ps;
       ps.initial_mesh = o.local_initial_mesh;
       ps.minimum_mesh = o.local_minimum_mesh;
-      ps.max_evaluations = o.max_evaluations - global.evaluations;
+      ps.max_evaluations = o.max_evaluations - evaluations_before;
       ps.threads = o.threads;
       ps.checkpoint_path = checkpoint;
       ps.resume = resume && std::filesystem::exists(checkpoint);
@@ -264,32 +344,39 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
       f_best = local.f_best;
     }
   }
+  rounds.emplace_back("local", local);
 
   OptimizeOutcome out;
   out.x_best = x_best;
   out.schedule = space.toSchedule(x_best);
   out.best = cost.evaluate(x_best, 0);  // the details of the best swing (deterministic re-run)
   out.cost = out.best.cost;
-  out.global_evaluations = global.evaluations;
-  out.evaluations = global.evaluations + local.evaluations;
-  out.global_stop = global.stop_reason;
+  for (const auto& [name, r] : rounds) {
+    out.evaluations += r.evaluations;
+    if (name != "local") out.global_evaluations += r.evaluations;
+  }
+  for (const auto& [name, r] : rounds)
+    if (name.rfind("explore", 0) == 0) out.explore_evaluations += r.evaluations;
+  out.global_stop = rounds.size() > 1 ? rounds[rounds.size() - 2].second.stop_reason : "";
   out.local_stop = local.stop_reason;
-  // Evaluations to convergence: the first at which the running best came
-  // within 1 yd of the final best.
+  // Evaluations to convergence: the first at which the running best (of
+  // the thesis-cost rounds) came within 1 yd of the final best.
   {
     double running = 1e300;
     int n = 0;
-    for (const auto* r : {&global, &local})
-      for (const auto& e : r->history) {
+    for (const auto& [name, r] : rounds)
+      for (const auto& e : r.history) {
         ++n;
+        if (name.rfind("explore", 0) == 0) continue;
         running = std::min(running, e.f);
         if (out.evaluations_to_within_1yd == 0 && running <= f_best + 1.0) out.evaluations_to_within_1yd = n;
       }
   }
   out.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
 
-  writeFileAtomically(out_dir + "/history.csv",
-                      historyCsv(space, details, {{"global", &global}, {"local", &local}}));
+  std::vector<std::pair<std::string, const optim::MinimizeResult*>> stages;
+  for (const auto& [name, r] : rounds) stages.emplace_back(name, &r);
+  writeFileAtomically(out_dir + "/history.csv", historyCsv(space, details, stages));
   writeFileAtomically(out_dir + "/results.json", optimizeResultsJson(setup, o, out));
   char header[512];
   std::snprintf(header, sizeof header,
@@ -337,6 +424,10 @@ std::string optimizeResultsJson(const SwingOptimizationSetup& setup, const Optim
   j["feasible"] = b.level == CostLevel::Feasible;
   j["evaluations"] = out.evaluations;
   j["global_evaluations"] = out.global_evaluations;
+  j["explore_share"] = o.explore_share;
+  j["explore_evaluations"] = out.explore_evaluations;
+  j["restarts"] = o.restarts;
+  j["explore_rounds"] = o.explore_rounds;
   j["evaluations_to_within_1yd"] = out.evaluations_to_within_1yd;
   j["global_stop_reason"] = out.global_stop;
   j["local_stop_reason"] = out.local_stop;

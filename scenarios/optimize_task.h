@@ -27,6 +27,23 @@ struct OptimizeOptions {
   bool local_stage = true;          ///< pattern search after the global stage
   int max_evaluations = 4000;       ///< whole run (both stages)
   double global_share = 0.75;       ///< of max_evaluations for the global stage
+  /// Share of the global stage for a first exploration round on the cost
+  /// without its range-of-motion and segment-intersection branches (the
+  /// other levels and Eq. 3.16 as they are). On the thesis's cost alone a
+  /// search from Table 4.4 spends its budget on the range-of-motion level,
+  /// which says nothing of the window or the speed; the exploration round
+  /// finds the swings that strike the ball at speed, and the rounds on the
+  /// full cost then pull them inside the joint ranges and clear of the
+  /// body (docs/optimize.md). 0 switches it off. Only full-cost rounds can
+  /// supply the answer.
+  double explore_share = 0.3;
+  /// Independent exploration rounds from the start point (seed + 100 k,
+  /// population doubled each round), sharing explore_share equally.
+  int explore_rounds = 3;
+  /// Global rounds on the full cost, each restarted (fresh step size,
+  /// seed + 1000 k) from the best point so far, sharing what is left of
+  /// the global budget equally.
+  int restarts = 3;
   unsigned long long seed = 1;
   int threads = 1;
   int population = 0;               ///< 0: the algorithm's default
@@ -62,7 +79,8 @@ struct OptimizeOutcome {
   SwingEvaluation best;              ///< re-evaluated at x_best
   double cost = 0;
   int evaluations = 0;               ///< both stages
-  int global_evaluations = 0;
+  int global_evaluations = 0;        ///< exploration and full-cost rounds
+  int explore_evaluations = 0;
   std::string global_stop, local_stop;
   double wall_s = 0;
   /// Evaluations until the best cost came within 1 yd of its final value.

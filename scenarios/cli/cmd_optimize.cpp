@@ -22,7 +22,8 @@ namespace {
 
 struct OptimizeCliOptions {
   std::string scenario, out_dir, club_file = "scenarios/clubs/A1.yaml", algorithm;
-  int threads = 1, max_evals = 0;
+  int threads = 1, max_evals = 0, restarts = 0;
+  double explore_share = -1;
   long long seed = -1;
   bool resume = false, no_local = false, ignore_rom = false, ignore_intersections = false;
 };
@@ -53,6 +54,8 @@ void runOptimize(const OptimizeCliOptions& o) {
   if (o.max_evals > 0) options.max_evaluations = o.max_evals;
   if (!o.algorithm.empty()) options.algorithm = o.algorithm;
   if (o.no_local) options.local_stage = false;
+  if (o.explore_share >= 0) options.explore_share = o.explore_share;
+  if (o.restarts > 0) options.restarts = o.restarts;
   if (o.ignore_rom) setup.enforce_range_of_motion = false;
   if (o.ignore_intersections) setup.enforce_segment_intersections = false;
   const scenarios::OptimizeOutcome out =
@@ -91,6 +94,11 @@ void addOptimizeCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--algorithm", o->algorithm, "global stage: cmaes or ga")
       ->check(CLI::IsMember({"cmaes", "ga"}));
   cmd->add_flag("--no-local", o->no_local, "skip the pattern-search stage");
+  cmd->add_option("--explore-share", o->explore_share,
+                  "share of the global stage for the exploration rounds (0 = none; default 0.3)")
+      ->check(CLI::Range(0.0, 0.9));
+  cmd->add_option("--restarts", o->restarts, "full-cost global rounds, each from the best so far (default 3)")
+      ->check(CLI::Range(1, 100));
   cmd->add_flag("--ignore-range-of-motion", o->ignore_rom,
                 "diagnostic: skip the range-of-motion branch of the cost (not the thesis's cost)");
   cmd->add_flag("--ignore-segment-intersections", o->ignore_intersections,

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -107,6 +108,58 @@ TEST(SlowOptimizeTask, KilledRunResumesToTheSameAnswer) {
   EXPECT_EQ(resumed.cost, full.cost);
   EXPECT_EQ(resumed.evaluations, full.evaluations);
   EXPECT_EQ(lines(dir + "/history.csv"), 1 + full.evaluations);
+}
+
+// The default strategy (optimize_task.h): an exploration round on the cost
+// without the range-of-motion and intersection branches, then restarts on
+// the full cost from the best so far. The answer comes from a full-cost
+// round: re-evaluated on the full cost it is the best such evaluation, and
+// a killed run resumes to it.
+TEST(SlowOptimizeTask, ExplorationThenRestartsAnswerOnTheFullCost) {
+  OptimizeOptions o = tiny();
+  // 100 for exploring, of which CMA-ES uses whole generations of 8 (96);
+  // the other 304 shared by two full-cost rounds.
+  o.max_evaluations = 400;
+  o.explore_share = 0.25;
+  o.explore_rounds = 1;
+  o.restarts = 2;
+  const std::string dir = scratchDir("rounds");
+  const OptimizeOutcome out = runOptimization(setup(), o, dir, false);
+  EXPECT_EQ(out.explore_evaluations, 96);
+  EXPECT_EQ(out.evaluations, 400);
+  std::ifstream h(dir + "/history.csv");
+  std::string line;
+  std::getline(h, line);
+  std::map<std::string, int> per_stage;
+  double best_full = 1e300;
+  while (std::getline(h, line)) {
+    std::stringstream ss(line);
+    std::string evaluation, stage, generation, cell;
+    std::getline(ss, evaluation, ',');
+    std::getline(ss, stage, ',');
+    std::getline(ss, generation, ',');
+    std::getline(ss, cell, ',');
+    ++per_stage[stage];
+    if (stage != "explore") best_full = std::min(best_full, std::stod(cell));
+  }
+  EXPECT_EQ(per_stage["explore"], 96);
+  EXPECT_EQ(per_stage["global"], 152);
+  EXPECT_EQ(per_stage["global2"], 152);
+  SwingCost full_cost(setup(), 1);
+  EXPECT_NEAR(full_cost.evaluate(out.x_best, 0).cost, out.cost, 1e-9);
+  EXPECT_LE(out.cost, best_full + 1e-6);  // history.csv rounds to 1e-6
+
+  const std::string killed = scratchDir("rounds_killed");
+  int reports = 0;
+  EXPECT_THROW(runOptimization(setup(), o, killed, false,
+                               [&](const OptimizeProgress& p) {
+                                 if (p.stage == "global2" && ++reports == 3) throw std::runtime_error("killed");
+                               }),
+               std::runtime_error);
+  const OptimizeOutcome resumed = runOptimization(setup(), o, killed, true);
+  EXPECT_EQ(resumed.x_best, out.x_best);
+  EXPECT_EQ(resumed.cost, out.cost);
+  EXPECT_EQ(lines(killed + "/history.csv"), 1 + out.evaluations);
 }
 
 }  // namespace
