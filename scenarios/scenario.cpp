@@ -8,6 +8,7 @@
 #include "core/version.h"
 #include "scenarios/drive_config.h"
 #include "scenarios/flight_config.h"
+#include "scenarios/noise_task.h"
 #include "scenarios/sweep_task.h"
 #include "scenarios/yaml_reader.h"
 
@@ -26,10 +27,17 @@ Scenario parse(const std::string& text, const std::string& source_name,
   s.sha256 = sha256Hex(text);
   s.name = root.text("name", "");
   s.description = root.text("description", "");
-  s.task = root.choice("task", {"flight", "simulate", "optimize", "sweep"}, "flight");
+  s.task = root.choice("task", {"flight", "simulate", "optimize", "sweep", "noise"}, "flight");
   if (s.task == "sweep") {
     // A sweep reads and checks its own keys, its base and its variants.
     s.sweep = std::make_shared<const SweepScenario>(parseSweepScenario(text, source_name, base_dir));
+    return s;
+  }
+  if (s.task == "noise") {
+    // A noise study reads its drive's sections and its noise: section.
+    auto noise = std::make_shared<const NoiseScenario>(parseNoiseScenario(text, source_name, base_dir));
+    s.seed = noise->drive.seed;
+    s.noise = std::move(noise);
     return s;
   }
   s.seed = root.integer("seed", {0, 2147483647.0}, 1);

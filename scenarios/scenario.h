@@ -4,7 +4,7 @@
 /// validated with line numbers, then immutable for the run.
 ///
 ///   name, description            free text
-///   task: flight | simulate | optimize | sweep
+///   task: flight | simulate | optimize | sweep | noise
 ///   seed: 1                      recorded in results
 ///   launch: {...}                task flight: the launch conditions
 ///   golfer, club, schedule, tee, task simulate: the drive (drive_config.h)
@@ -12,6 +12,8 @@
 ///   optimize: {...}              task optimize: the drive's sections plus the
 ///                                optimiser's (optimize_task.h)
 ///   base, variants, ...          task sweep: see sweep_task.h
+///   noise: {...}                 task noise: the drive's sections plus the
+///                                timing noise's (noise_task.h)
 ///   ball, weather, flight        see flight_config.h
 
 #include <memory>
@@ -25,6 +27,7 @@
 namespace golfdrive::scenarios {
 
 struct SweepScenario;  // sweep_task.h
+struct NoiseScenario;  // noise_task.h
 
 struct Scenario {
   std::string source_name;   ///< file path, or "<embedded>/..." for the default
@@ -39,6 +42,7 @@ struct Scenario {
   OptimizeOptions optimize;         ///< task optimize
   ScheduleSpaceOptions optimize_space;  ///< task optimize: the variables' extras
   std::shared_ptr<const SweepScenario> sweep;  ///< task sweep (sweep_task.h)
+  std::shared_ptr<const NoiseScenario> noise;  ///< task noise (noise_task.h)
 };
 
 Scenario loadScenarioFile(const std::string& path);

@@ -4,6 +4,7 @@
 #include "scenarios/cli/commands.h"
 #include "scenarios/drive_report.h"
 #include "scenarios/flight_tasks.h"
+#include "scenarios/noise_task.h"
 #include "scenarios/scenario.h"
 #include "scenarios/sweep_task.h"
 #include "core/version.h"
@@ -41,6 +42,10 @@ void addRunCommand(CLI::App& app, int& exit_code) {
       options.progress = scenarios::consoleProgress();
       options.log = &std::cout;
       scenarios::runSweep(*s.sweep, *out_dir, options);
+    } else if (s.task == "noise") {
+      scenarios::NoiseRunOptions options;  // golfdrive noise adds --threads and --swings
+      options.log = &std::cout;
+      scenarios::runNoiseStudy(*s.noise, *out_dir, options);
     } else {
       scenarios::runFlightScenario(s, *out_dir);
     }
