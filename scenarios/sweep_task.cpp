@@ -168,25 +168,14 @@ void applyOverride(YAML::Node& root, const SweepOverride& o, const std::string& 
 
 std::string baseDir(const SweepScenario& sweep) { return fs::path(sweep.base_path).parent_path().string(); }
 
-// The scenario loader's parse (scenario.cpp) with the base's folder for the
-// FILE paths; scenario.h offers only the file and the base-less text forms.
+// The scenario loader's parse with the base's folder for the FILE paths;
+// a sweep's variants are drives (task simulate or optimize).
 Scenario parseScenarioText(const std::string& text, const std::string& source_name,
                            const std::string& base_dir) {
-  const YamlMap root = YamlMap::loadString(text, source_name);
-  Scenario s;
-  s.source_name = source_name;
-  s.sha256 = sha256Hex(text);
-  s.name = root.text("name", "");
-  s.description = root.text("description", "");
-  s.task = root.choice("task", {"simulate", "optimize"}, "simulate");
-  s.seed = root.integer("seed", {0, 2147483647.0}, 1);
-  s.flight = readFlightParams(root);
-  s.drive = readDriveSetup(root, base_dir, s.flight);
-  if (s.task == "optimize") {
-    s.optimize = readOptimizeOptions(root.map("optimize"), s.optimize_space);
-    s.optimize.seed = static_cast<unsigned long long>(s.seed);
-  }
-  root.finish();
+  Scenario s = parseScenario(text, source_name, base_dir);
+  if (s.task != "simulate" && s.task != "optimize")
+    throw InputError(source_name + ": key 'task': a sweep's base must be a drive (task simulate or "
+                     "optimize), not '" + s.task + "'");
   return s;
 }
 
