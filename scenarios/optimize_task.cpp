@@ -301,8 +301,26 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
       }
     }
   }
+  // The start point of the full-cost rounds is itself scored on the full
+  // cost (one evaluation, stage "start"), so the answer is never worse than
+  // it: a run started from an earlier run's schedule can only improve it.
   std::vector<double> x_best = space.repair(x_start);
-  double f_best = 1e300;
+  {
+    optim::MinimizeResult start;
+    const std::string done = out_dir + "/start_stage.json";
+    if (!(resume && loadStage(done, start))) {
+      start.x_best = x_best;
+      start.f_best = f(x_best, 0);
+      start.evaluations = 1;
+      start.generations = 1;
+      start.stop_reason = "start point";
+      start.history.push_back({0, 0, x_best, start.f_best});
+      writeFileAtomically(done, stageJson(start).dump() + "\n");
+    }
+    rounds.emplace_back("start", start);
+    evaluations_before += 1;
+  }
+  double f_best = rounds.back().second.f_best;
   // As many rounds as get 4n evaluations each (at least one).
   const int restarts = std::clamp((global_budget - evaluations_before) / (4 * int(space.size())), 1,
                                   std::max(1, o.restarts));

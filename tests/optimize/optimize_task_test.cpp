@@ -48,7 +48,7 @@ int lines(const std::string& path) {
 TEST(OptimizeTask, WritesResultsHistoryAndAReadableSchedule) {
   const std::string dir = scratchDir("files");
   const OptimizeOutcome out = runOptimization(setup(), tiny(), dir, false);
-  EXPECT_EQ(out.evaluations, 24);  // three generations of 8
+  EXPECT_EQ(out.evaluations, 1 + 16);  // the start point, then two whole generations of 8 in 23
   EXPECT_EQ(lines(dir + "/history.csv"), 1 + out.evaluations);
   std::ifstream in(dir + "/results.json");
   const auto j = nlohmann::json::parse(in);
@@ -77,6 +77,20 @@ TEST(OptimizeTask, WritesResultsHistoryAndAReadableSchedule) {
     best_seen = std::min(best_seen, std::stod(cell));
   }
   EXPECT_LE(out.cost, best_seen + 1e-6);  // history.csv rounds to 1e-6
+}
+
+// A run started from a good schedule never answers worse than it: the
+// start point is scored on the full cost first (a tiny budget, whose
+// CMA-ES candidates are all worse than the optimised nominal).
+TEST(OptimizeTask, NeverAnswersWorseThanItsStartPoint) {
+  SwingOptimizationSetup s = setup();
+  s.start = loadScheduleFile(std::string(GOLFDRIVE_SOURCE_DIR) + "/scenarios/schedules/optimised_nominal.yaml");
+  SwingCost cost(s, 1);
+  const double start_cost = cost.evaluate(cost.space().toVector(s.start), 0).cost;
+  ASSERT_LT(start_cost, 0.0);  // feasible: a drive
+  const OptimizeOutcome out = runOptimization(s, tiny(), scratchDir("start"), false);
+  EXPECT_LE(out.cost, start_cost + 1e-9);
+  EXPECT_EQ(out.best.level, CostLevel::Feasible);
 }
 
 TEST(SlowOptimizeTask, OneAndTwoThreadsGiveTheSameAnswer) {
@@ -118,7 +132,8 @@ TEST(SlowOptimizeTask, KilledRunResumesToTheSameAnswer) {
 TEST(SlowOptimizeTask, ExplorationThenRestartsAnswerOnTheFullCost) {
   OptimizeOptions o = tiny();
   // 100 for exploring, of which CMA-ES uses whole generations of 8 (96);
-  // the other 304 shared by two full-cost rounds.
+  // then the start point on the full cost (1), and the other 303 shared by
+  // two full-cost rounds in whole generations (144 of 151, 152 of 159).
   o.max_evaluations = 400;
   o.explore_share = 0.25;
   o.explore_rounds = 1;
@@ -126,7 +141,7 @@ TEST(SlowOptimizeTask, ExplorationThenRestartsAnswerOnTheFullCost) {
   const std::string dir = scratchDir("rounds");
   const OptimizeOutcome out = runOptimization(setup(), o, dir, false);
   EXPECT_EQ(out.explore_evaluations, 96);
-  EXPECT_EQ(out.evaluations, 400);
+  EXPECT_EQ(out.evaluations, 96 + 1 + 144 + 152);
   std::ifstream h(dir + "/history.csv");
   std::string line;
   std::getline(h, line);
@@ -143,7 +158,8 @@ TEST(SlowOptimizeTask, ExplorationThenRestartsAnswerOnTheFullCost) {
     if (stage != "explore") best_full = std::min(best_full, std::stod(cell));
   }
   EXPECT_EQ(per_stage["explore"], 96);
-  EXPECT_EQ(per_stage["global"], 152);
+  EXPECT_EQ(per_stage["start"], 1);
+  EXPECT_EQ(per_stage["global"], 144);
   EXPECT_EQ(per_stage["global2"], 152);
   SwingCost full_cost(setup(), 1);
   EXPECT_NEAR(full_cost.evaluate(out.x_best, 0).cost, out.cost, 1e-9);
