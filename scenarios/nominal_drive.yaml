@@ -10,8 +10,8 @@
 # "optimal control". The tee offsets put the ball where this swing's face
 # centre passes the thesis's ball window (Sec. 3.5.3), as `golfdrive window`
 # reports:
-#   t = 1.1259 s, clubhead 82.8 mph: ball_x_offset_mm 308.4, ball_z_offset_mm 18.7
-# (the ball sits at its tee height, 5.6 mm below a centre-face strike there).
+#   t = 1.1528 s, clubhead 91.8 mph: ball_x_offset_mm 182.6, ball_z_offset_mm -145.6
+# (the ball sits at its tee height, 8.2 mm below a centre-face strike there).
 name: nominal_drive
 description: Default golfer, driver A1 at 46 in (rigid), 4 in tee; optimised schedule (feasible, not yet elite)
 task: simulate
@@ -51,36 +51,36 @@ club:
     loft_deg: 10.5                 # Table 4.2
     mass_g: 204.35                 # chosen for swingweight D3
 schedule:
-  pelvis_bs_off_s: 0.736046
-  pelvis_ds_off_s: 1.067095
-  torso_bs_off_s: 0.792170
-  torso_ds_off_s: 0.999632
-  shoulder_bs_off_s: 0.827311
-  shoulder_ds_on_s: 0.846727
-  shoulder_ds_off_s: 1.135354
-  elbow_bs_on_s: 0.454751
-  elbow_bs_off_s: 0.461857
-  elbow_ds_on_s: 1.041464
-  elbow_ds_off_s: 1.070360
-  forearm_bs_on_s: 0.072433
-  forearm_bs_off_s: 0.203845
-  forearm_ds_on_s: 0.891962
-  forearm_ds_off_s: 1.009886
-  wrist_bs_on_s: 0.186016
-  wrist_bs_off_s: 0.315705
-  wrist_ds_on_s: 1.139462
-  wrist_ds_off_s: 1.143058
-  lead_ratio_bs: 1.141661
-  lead_ratio_ds: 0.759872
-  trail_ratio_bs: 1.060395
-  trail_ratio_ds: 0.983729
-  pelvis_mfg_on_s: 0.754833
-  pelvis_mfg_off_s: 0.959654
+  pelvis_bs_off_s: 0.818651
+  pelvis_ds_off_s: 1.068238
+  torso_bs_off_s: 0.815232
+  torso_ds_off_s: 1.206538
+  shoulder_bs_off_s: 0.822108
+  shoulder_ds_on_s: 0.867213
+  shoulder_ds_off_s: 1.163887
+  elbow_bs_on_s: 0.676663
+  elbow_bs_off_s: 0.883172
+  elbow_ds_on_s: 1.022754
+  elbow_ds_off_s: 1.096219
+  forearm_bs_on_s: 0.080444
+  forearm_bs_off_s: 0.184982
+  forearm_ds_on_s: 0.977670
+  forearm_ds_off_s: 1.280352
+  wrist_bs_on_s: 0.202281
+  wrist_bs_off_s: 0.430185
+  wrist_ds_on_s: 0.879616
+  wrist_ds_off_s: 0.907213
+  lead_ratio_bs: 0.870393
+  lead_ratio_ds: 0.688554
+  trail_ratio_bs: 1.017677
+  trail_ratio_ds: 0.960738
+  pelvis_mfg_on_s: 0.530735
+  pelvis_mfg_off_s: 0.585490
 schedule_provenance: golfdrive optimize, thesis Sec. 3.5 cost (scenarios/schedules/optimised_nominal.yaml); feasible, not yet elite
 tee:
   length_in: 4
-  ball_x_offset_mm: 308.4
-  ball_z_offset_mm: 18.7
+  ball_x_offset_mm: 182.6
+  ball_z_offset_mm: -145.6
 impact:
   model: petersen_mcphee_adjusted
 swing:
