@@ -174,7 +174,9 @@ TEST(NoiseScenarioFile, DefaultsAndKeys) {
   EXPECT_EQ(s.noise.seed, 99u);
   EXPECT_EQ(s.noise.threads, 2);
   EXPECT_EQ(s.drive.seed, 99);
-  EXPECT_NEAR(s.drive.drive.tee.ball_x_offset_m, 0.3084, 1e-12);  // the drive's own sections
+  // The drive's own sections: the nominal drive's tee offsets.
+  const Scenario nominal = parseScenario(nominalText(), "nominal.yaml");
+  EXPECT_DOUBLE_EQ(s.drive.drive.tee.ball_x_offset_m, nominal.drive.tee.ball_x_offset_m);
 }
 
 TEST(NoiseScenarioFile, BadNoiseKeysNameTheFileLineAndKey) {

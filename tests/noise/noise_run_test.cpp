@@ -98,14 +98,15 @@ TEST_F(NoiseRun, SameSeedSameFileOnOneAndTwoThreadsOtherSeedDiffers) {
   const fs::path dir = test_support::freshTempDir("noise", "threads");
   NoiseRunOptions one, two;
   one.threads = 1, two.threads = 2;
-  const NoiseScenario s = nominalNoise(4, 6.0, 11);
+  // 8 swings: about a third of the nominal's noisy swings reach the ball.
+  const NoiseScenario s = nominalNoise(8, 6.0, 11);
   runNoiseStudy(s, (dir / "one").string(), one);
   const NoiseStudy b = runNoiseStudy(s, (dir / "two").string(), two);
   const std::string csv_one = test_support::slurpFile(dir / "one" / "noise.csv");
   EXPECT_EQ(csv_one, test_support::slurpFile(dir / "two" / "noise.csv"));
   EXPECT_EQ(b.threads, 2);
   const auto rows = csvRows(csv_one);
-  ASSERT_EQ(rows.size(), 5u);
+  ASSERT_EQ(rows.size(), 9u);
   EXPECT_EQ(rows[0][0], "index");
   EXPECT_EQ(rows[0][1], "offset_pelvis_bs_off_ms");
   for (std::size_t r = 1; r < rows.size(); ++r)
@@ -121,7 +122,7 @@ TEST_F(NoiseRun, SameSeedSameFileOnOneAndTwoThreadsOtherSeedDiffers) {
 
   // Another seed: other offsets, and other outcomes (the columns past the
   // offsets differ in some row).
-  runNoiseStudy(nominalNoise(4, 6.0, 12), (dir / "other").string(), two);
+  runNoiseStudy(nominalNoise(8, 6.0, 12), (dir / "other").string(), two);
   const auto other = csvRows(test_support::slurpFile(dir / "other" / "noise.csv"));
   ASSERT_EQ(other.size(), rows.size());
   int rows_with_other_offsets = 0, rows_with_other_outcomes = 0;
@@ -131,7 +132,7 @@ TEST_F(NoiseRun, SameSeedSameFileOnOneAndTwoThreadsOtherSeedDiffers) {
     rows_with_other_outcomes += std::vector<std::string>(rows[r].begin() + 22, rows[r].end()) !=
                                 std::vector<std::string>(other[r].begin() + 22, other[r].end());
   }
-  EXPECT_EQ(rows_with_other_offsets, 4);
+  EXPECT_EQ(rows_with_other_offsets, 8);
   EXPECT_GT(rows_with_other_outcomes, 0);
 }
 
