@@ -63,13 +63,13 @@ TEST(SweepFile, NestedOverrideReplacesTheBaseValue) {
                                 "  - name: base\n");
   const Scenario shortened = variantScenario(s, 0), base = variantScenario(s, 1);
   EXPECT_NEAR(shortened.drive.club.length_m, units::inToM(44.0), 1e-12);
-  EXPECT_NEAR(base.drive.club.length_m, units::inToM(45.75), 1e-12);
+  EXPECT_NEAR(base.drive.club.length_m, units::inToM(46.0), 1e-12);
   EXPECT_NEAR(shortened.drive.club.head.mass_kg, units::gToKg(210.0), 1e-12);
   EXPECT_NEAR(base.drive.club.head.mass_kg, units::gToKg(204.35), 1e-12);
   // The rest of the base, FILE paths included (golfers/default.yaml, relative
   // to the base's folder), comes through unchanged.
   EXPECT_EQ(shortened.task, "optimize");
-  EXPECT_EQ(shortened.optimize.max_evaluations, 4000);
+  EXPECT_EQ(shortened.optimize.max_evaluations, 14000);
   EXPECT_EQ(shortened.drive.golfer.body.mass_kg, base.drive.golfer.body.mass_kg);
 }
 
