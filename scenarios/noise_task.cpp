@@ -12,6 +12,7 @@
 #include <optional>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/input_error.h"
 #include "core/units.h"
@@ -21,6 +22,7 @@
 #include "scenarios/drive_report.h"
 #include "scenarios/flight_config.h"
 #include "scenarios/results_io.h"
+#include "scenarios/schedule_space.h"
 #include "scenarios/yaml_reader.h"
 
 namespace golfdrive::scenarios {
@@ -78,65 +80,54 @@ namespace {
 
 using golfer::ActivationSchedule;
 
-// The 21 timings of Table 3.4 as members, in ActivationSchedule's order
-// (the four shoulder torque ratios are not timings).
-constexpr double ActivationSchedule::* kTimingMembers[kNumTimings] = {
-    &ActivationSchedule::pelvis_bs_off_s,   &ActivationSchedule::pelvis_ds_off_s,
-    &ActivationSchedule::torso_bs_off_s,    &ActivationSchedule::torso_ds_off_s,
-    &ActivationSchedule::shoulder_bs_off_s, &ActivationSchedule::shoulder_ds_on_s,
-    &ActivationSchedule::shoulder_ds_off_s, &ActivationSchedule::elbow_bs_on_s,
-    &ActivationSchedule::elbow_bs_off_s,    &ActivationSchedule::elbow_ds_on_s,
-    &ActivationSchedule::elbow_ds_off_s,    &ActivationSchedule::forearm_bs_on_s,
-    &ActivationSchedule::forearm_bs_off_s,  &ActivationSchedule::forearm_ds_on_s,
-    &ActivationSchedule::forearm_ds_off_s,  &ActivationSchedule::wrist_bs_on_s,
-    &ActivationSchedule::wrist_bs_off_s,    &ActivationSchedule::wrist_ds_on_s,
-    &ActivationSchedule::wrist_ds_off_s,    &ActivationSchedule::pelvis_mfg_on_s,
-    &ActivationSchedule::pelvis_mfg_off_s};
+// The 21 timings are the time variables of the optimisation's space
+// (schedule_space.h: Table 3.4's variables in its order, and its sequencing
+// pairs, the ones the schedule reader checks); the four shoulder torque
+// ratios are not timings.
+const ScheduleSpace& timingSpace() {
+  static const ScheduleSpace space;
+  return space;
+}
 
-// Table 3.4's sequencing, as the schedule reader checks it
-// (golfer_config.cpp, readSchedule): each pair (earlier, later). Chains are
-// listed in their order, so moving one time carries on down its chain.
-struct Sequence {
-  double ActivationSchedule::* earlier;
-  double ActivationSchedule::* later;
-};
-constexpr Sequence kSequencing[] = {
-    {&ActivationSchedule::pelvis_bs_off_s, &ActivationSchedule::pelvis_ds_off_s},
-    {&ActivationSchedule::torso_bs_off_s, &ActivationSchedule::torso_ds_off_s},
-    {&ActivationSchedule::shoulder_bs_off_s, &ActivationSchedule::shoulder_ds_on_s},
-    {&ActivationSchedule::shoulder_ds_on_s, &ActivationSchedule::shoulder_ds_off_s},
-    {&ActivationSchedule::elbow_bs_on_s, &ActivationSchedule::elbow_bs_off_s},
-    {&ActivationSchedule::elbow_bs_on_s, &ActivationSchedule::elbow_ds_on_s},
-    {&ActivationSchedule::elbow_ds_on_s, &ActivationSchedule::elbow_ds_off_s},
-    {&ActivationSchedule::forearm_bs_on_s, &ActivationSchedule::forearm_bs_off_s},
-    {&ActivationSchedule::forearm_bs_on_s, &ActivationSchedule::forearm_ds_on_s},
-    {&ActivationSchedule::forearm_ds_on_s, &ActivationSchedule::forearm_ds_off_s},
-    {&ActivationSchedule::wrist_bs_on_s, &ActivationSchedule::wrist_bs_off_s},
-    {&ActivationSchedule::wrist_bs_on_s, &ActivationSchedule::wrist_ds_on_s},
-    {&ActivationSchedule::wrist_ds_on_s, &ActivationSchedule::wrist_ds_off_s},
-    {&ActivationSchedule::pelvis_mfg_on_s, &ActivationSchedule::pelvis_mfg_off_s}};
+const std::array<std::size_t, kNumTimings>& timingIndices() {
+  static const std::array<std::size_t, kNumTimings> indices = [] {
+    std::array<std::size_t, kNumTimings> idx{};
+    std::size_t n = 0;
+    const auto& vars = timingSpace().variables();
+    for (std::size_t i = 0; i < vars.size(); ++i)
+      if (vars[i].is_time) {
+        if (n == idx.size()) throw std::logic_error("noise: more timings than kNumTimings");
+        idx[n++] = i;
+      }
+    if (n != idx.size()) throw std::logic_error("noise: fewer timings than kNumTimings");
+    return idx;
+  }();
+  return indices;
+}
 
 }  // namespace
 
 const std::array<const char*, kNumTimings>& timingNames() {
-  static const std::array<const char*, kNumTimings> names = {
-      "pelvis_bs_off_s",   "pelvis_ds_off_s",  "torso_bs_off_s",   "torso_ds_off_s",
-      "shoulder_bs_off_s", "shoulder_ds_on_s", "shoulder_ds_off_s", "elbow_bs_on_s",
-      "elbow_bs_off_s",    "elbow_ds_on_s",    "elbow_ds_off_s",   "forearm_bs_on_s",
-      "forearm_bs_off_s",  "forearm_ds_on_s",  "forearm_ds_off_s", "wrist_bs_on_s",
-      "wrist_bs_off_s",    "wrist_ds_on_s",    "wrist_ds_off_s",   "pelvis_mfg_on_s",
-      "pelvis_mfg_off_s"};
+  static const std::array<const char*, kNumTimings> names = [] {
+    std::array<const char*, kNumTimings> n{};
+    for (int i = 0; i < kNumTimings; ++i)
+      n[i] = timingSpace().variables()[timingIndices()[i]].name.c_str();
+    return n;
+  }();
   return names;
 }
 
 Timings timingsOf(const ActivationSchedule& s) {
+  const std::vector<double> x = timingSpace().toVector(s);
   Timings t{};
-  for (int i = 0; i < kNumTimings; ++i) t[i] = s.*kTimingMembers[i];
+  for (int i = 0; i < kNumTimings; ++i) t[i] = x[timingIndices()[i]];
   return t;
 }
 
 void setTimings(ActivationSchedule& s, const Timings& t_s) {
-  for (int i = 0; i < kNumTimings; ++i) s.*kTimingMembers[i] = t_s[i];
+  std::vector<double> x = timingSpace().toVector(s);
+  for (int i = 0; i < kNumTimings; ++i) x[timingIndices()[i]] = t_s[i];
+  s = timingSpace().toSchedule(x);
 }
 
 std::vector<Timings> drawTimingOffsets(const NoiseOptions& options) {
@@ -159,10 +150,11 @@ NoisySchedule noisySchedule(const ActivationSchedule& nominal, const Timings& of
     if (t[i] < 0.0) t[i] = 0.0, ++out.sequencing_clamps;  // nothing switches before the swing starts
   }
   setTimings(out.schedule, t);
-  for (const Sequence& q : kSequencing) {
-    double& later = out.schedule.*q.later;
-    if (later < out.schedule.*q.earlier) later = out.schedule.*q.earlier, ++out.sequencing_clamps;
-  }
+  // Each chain front to back, so a moved time carries on down its chain.
+  std::vector<double> x = timingSpace().toVector(out.schedule);
+  for (const ScheduleSpace::Pair& q : timingSpace().constraints())
+    if (x[q.later] < x[q.earlier]) x[q.later] = x[q.earlier], ++out.sequencing_clamps;
+  out.schedule = timingSpace().toSchedule(x);
   return out;
 }
 
