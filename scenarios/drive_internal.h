@@ -37,6 +37,14 @@ inline double downswingStart_s(const golfer::ActivationSchedule& s) {
   return std::min({s.pelvis_bs_off_s, s.torso_bs_off_s, s.shoulder_ds_on_s});
 }
 
+/// The ball's centre when it touches the face at the face centre: one
+/// radius along the face-centre normal (G). Where the optimiser imposes its
+/// impacts and where the drive's window points tee the ball.
+inline Vec3 ballCentreAtFaceCentre(const golfer::GolferSystem& g, const SimTK::State& s,
+                                   const impact::Clubhead& head, double ball_radius_m) {
+  return g.faceCentre(s) + impact::faceCentreNormal(head, g.headRotation(s)) * ball_radius_m;
+}
+
 /// Thesis Sec. 3.5.3's window around the teed ball for this rig.
 golfer::BallWindow ballWindow(const DriveSetup& setup, const DriveRig& rig);
 

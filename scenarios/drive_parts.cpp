@@ -104,8 +104,7 @@ std::vector<WindowPoint> findWindowPoints(const DriveSetup& setup, const DriveRi
   // height, so the offsets below tee the ball where the cost imposed its
   // centre-face impact (the face centre itself is then r sin(loft) lower).
   crossing.witness = [&](const golfer::GolferSystem& g, const SimTK::State& s) {
-    const Vec3 ball = g.faceCentre(s) + impact::faceCentreNormal(head, g.headRotation(s)) * r;
-    return ball.y - window.ball_centre_height_m;
+    return ballCentreAtFaceCentre(g, s, head, r).y - window.ball_centre_height_m;
   };
   crossing.on_event = [&](const golfer::GolferSystem& g, SimTK::State& s) {
     const Vec3 p = g.faceCentre(s);

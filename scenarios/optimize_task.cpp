@@ -58,7 +58,7 @@ public:
     std::lock_guard<std::mutex> lock(m_mutex);
     m_map[x] = d;
     std::ofstream out(m_path, std::ios::app);
-    char buf[64];
+    char buf[160];  // five numbers of up to 24 characters
     std::snprintf(buf, sizeof buf, "%d %.17g %.17g %.17g %.17g", d.level, d.cost, d.carry_yd,
                   d.offline_yd, d.speed_mph);
     out << buf;
@@ -166,6 +166,26 @@ OptimizeOptions readOptimizeOptions(const YamlMap& m, ScheduleSpaceOptions& spac
       units::inToM(m.number("tee_height_max_in", {0.0, 4.0}, units::mToIn(space.tee_height_max_m)));
   if (!(space.tee_height_min_m < space.tee_height_max_m))
     m.fail("tee_height_max_in", "must be greater than tee_height_min_in");
+  if (m.has("continuation")) {
+    double shares = 0.0;
+    const std::vector<YamlMap> steps = m.maps("continuation", 2, 50);
+    for (const YamlMap& step : steps) {
+      ContinuationStep c;
+      c.shoulder_total_torque_Nm = step.number("shoulder_total_Nm", {1.0, 1000.0}, 0.0);
+      c.share = step.number("share", {0.001, 1.0});
+      c.global_share = step.number("global_share", {0.05, 1.0}, o.global_share);
+      c.initial_step = step.number("initial_step", {1e-4, 1.0}, o.initial_step);
+      c.explore_share = step.number("explore_share", {0.0, 0.9}, o.explore_share);
+      c.restarts = step.integer("restarts", {1, 100}, o.restarts);
+      shares += c.share;
+      o.continuation.push_back(c);
+    }
+    if (steps.back().has("shoulder_total_Nm"))
+      steps.back().fail("shoulder_total_Nm",
+                        "the last step optimises the scenario's own golfer: leave this key out");
+    if (std::fabs(shares - 1.0) > 1e-6)
+      m.fail("continuation", "the steps' shares sum to " + std::to_string(shares) + "; they must sum to 1");
+  }
   m.finish();
   return o;
 }
@@ -223,6 +243,7 @@ optim::MinimizeResult globalRound(const optim::WorkerObjective& f, const std::ve
 OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const OptimizeOptions& o,
                                 const std::string& out_dir, bool resume,
                                 const OptimizeProgressSink& progress) {
+  if (!o.continuation.empty()) return runContinuation(setup, o, out_dir, resume, progress);
   const auto wall0 = Clock::now();
   std::filesystem::create_directories(out_dir);
   SwingCost cost(setup, o.threads);
@@ -487,6 +508,27 @@ std::string optimizeResultsJson(const SwingOptimizationSetup& setup, const Optim
   const auto x = space.toVector(out.schedule);
   for (std::size_t i = 0; i < x.size(); ++i) sched[space.variables()[i].name] = x[i];
   j["schedule"] = sched;
+  if (!out.steps.empty()) {
+    nlohmann::json steps = nlohmann::json::array();
+    for (std::size_t i = 0; i < out.steps.size(); ++i) {
+      const OptimizeOutcome::Step& st = out.steps[i];
+      const ContinuationStep c = i < o.continuation.size() ? o.continuation[i] : ContinuationStep{};
+      steps.push_back({{"shoulder_total_Nm", st.shoulder_total_torque_Nm},
+                       {"share", c.share},
+                       {"global_share", c.global_share},
+                       {"initial_step", c.initial_step},
+                       {"explore_share", c.explore_share},
+                       {"restarts", c.restarts},
+                       {"evaluations", st.evaluations},
+                       {"wall_time_s", st.wall_s},
+                       {"cost", st.cost},
+                       {"cost_level", costLevelName(st.best.level)},
+                       {"clubhead_speed_mph", units::mpsToMph(st.best.delivery.clubhead_speed_mps)},
+                       {"carry_yd", st.best.carry_yd},
+                       {"offline_yd", st.best.offline_yd}});
+    }
+    j["continuation"] = steps;
+  }
   return j.dump(2) + "\n";
 }
 

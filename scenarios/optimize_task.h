@@ -22,6 +22,19 @@
 
 namespace golfdrive::scenarios {
 
+/// One step of a continuation (OptimizeOptions::continuation): a run of
+/// its own, started from the previous step's best schedule.
+struct ContinuationStep {
+  /// The golfer's total shoulder torque T_s for this step (N·m, Eq. 3.3);
+  /// 0: the scenario golfer's own. The last step is always 0, so the answer
+  /// is the scenario's own problem.
+  double shoulder_total_torque_Nm = 0;
+  double share = 0;  ///< of OptimizeOptions::max_evaluations
+  // The step's search (OptimizeOptions' meanings; default: the section's).
+  double global_share = 0.75, initial_step = 0.15, explore_share = 0.3;
+  int restarts = 3;
+};
+
 struct OptimizeOptions {
   std::string algorithm = "cmaes";  ///< global stage: "cmaes" or "ga"
   bool local_stage = true;          ///< pattern search after the global stage
@@ -52,6 +65,13 @@ struct OptimizeOptions {
   double local_ratio_halfwidth = 0.1;     ///< Sec. 3.5.4
   double local_initial_mesh = 0.1;  ///< pattern search's first poll, fraction of the local box
   double local_minimum_mesh = 1e-3; ///< ≈ 0.15 ms on the ± 75 ms box
+  /// Empty: one run. Otherwise a continuation on the golfer's strength
+  /// (docs/optimize.md "Continuation"): the steps run in order, each a run
+  /// on its share of max_evaluations, in DIR/step_K, started from the
+  /// previous step's best; a search started inside the ranges of motion
+  /// at a weaker shoulder follows the optimum as the torque rises, where a
+  /// search at full strength from Table 4.4 stays outside the ranges.
+  std::vector<ContinuationStep> continuation;
 };
 
 /// Reads a scenario's `optimize:` section: algorithm (cmaes | ga),
@@ -85,12 +105,30 @@ struct OptimizeOutcome {
   double wall_s = 0;
   /// Evaluations until the best cost came within 1 yd of its final value.
   int evaluations_to_within_1yd = 0;
+  /// A continuation's steps, in order (empty for one run).
+  struct Step {
+    double shoulder_total_torque_Nm = 0;  ///< as run (the golfer's own for the last)
+    int evaluations = 0;
+    double wall_s = 0, cost = 0;
+    SwingEvaluation best;
+  };
+  std::vector<Step> steps;
 };
 
 /// Runs both stages, writing checkpoints into out_dir (created). With
 /// `resume`, a finished stage is skipped and an unfinished one continues
-/// from its checkpoint. Writes the three result files at the end.
+/// from its checkpoint. Writes the three result files at the end. With
+/// options.continuation, runs its steps (runContinuation).
 OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const OptimizeOptions& options,
+                                const std::string& out_dir, bool resume,
+                                const OptimizeProgressSink& progress = {});
+
+/// The steps of options.continuation, each like runOptimization in
+/// out_dir/step_K (resumable the same way); out_dir then holds the last
+/// step's results.json (evaluations summed over the steps, a
+/// `continuation` list of the steps), schedule.yaml and the steps'
+/// history.csv rows joined (stage "stepK:<round>").
+OptimizeOutcome runContinuation(const SwingOptimizationSetup& setup, const OptimizeOptions& options,
                                 const std::string& out_dir, bool resume,
                                 const OptimizeProgressSink& progress = {});
 

@@ -13,24 +13,11 @@
 #include "core/input_error.h"
 #include "core/units.h"
 #include "scenarios/drive.h"
+#include "scenarios/drive_internal.h"
 
 namespace golfdrive::scenarios {
 
 namespace {
-
-Vec3 toVec3(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
-
-/// Outward face normal at the face centre in H (impact.h).
-Vec3 faceNormalInH(const impact::Clubhead& head) {
-  return {std::cos(head.loft_rad) * std::cos(head.face_angle_rad), std::sin(head.loft_rad),
-          std::cos(head.loft_rad) * std::sin(head.face_angle_rad)};
-}
-
-Vec3 faceNormalInG(const golfer::GolferSystem& golfer, const SimTK::State& s, const Vec3& n_H) {
-  const shaft::ClubBodies& club = golfer.club();
-  const SimTK::Rotation R_GH = club.head.getBodyRotation(s) * club.X_HeadBody_H.R();
-  return toVec3(R_GH * SimTK::Vec3(n_H.x, n_H.y, n_H.z));
-}
 
 bool insideWindowXZ(const Vec3& p, const Vec3& p_address, double forward, double half_width) {
   return p.x >= p_address.x && p.x <= p_address.x + forward &&
@@ -105,7 +92,7 @@ void SwingCost::Worker::imposeImpact(const golfer::GolferSystem& golfer, const S
                       setup.window_half_width_m))
     return;
   ++result->window_points;
-  const Vec3 n_G = faceNormalInG(golfer, s, faceNormalInH(setup.club.head));
+  const Vec3 n_G = impact::faceCentreNormal(setup.club.head, golfer.headRotation(s));
   impact::ImpactInput in;
   in.head = setup.club.head;
   in.ball = setup.ball;
@@ -195,15 +182,12 @@ SwingEvaluation SwingCost::evaluate(const std::vector<double>& x_in, int worker)
       window.name = "ball_window";
       window.direction = golfer::SwingEvent::Direction::Both;
       window.earliest_s = 0.0;  // the downswing start varies per swing: checked in the handler
-      const Vec3 n_H = faceNormalInH(m_setup.club.head);
+      const impact::Clubhead head = m_setup.club.head;
       const double radius = m_setup.ball.radius_m;
       Worker* wp = &w;
-      // The ball centre one radius along the face normal from the face
-      // centre, minus its teed height: zero when the teed ball touches
-      // the face centre.
-      window.witness = [wp, n_H, radius](const golfer::GolferSystem& g, const SimTK::State& s) {
-        const Vec3 c = g.faceCentre(s) + faceNormalInG(g, s, n_H) * radius;
-        return c.y - wp->ball_centre_height_m;
+      // Zero when a ball touching the face centre is at its teed height.
+      window.witness = [wp, head, radius](const golfer::GolferSystem& g, const SimTK::State& s) {
+        return ballCentreAtFaceCentre(g, s, head, radius).y - wp->ball_centre_height_m;
       };
       window.on_event = [wp](const golfer::GolferSystem& g, SimTK::State& s) {
         wp->imposeImpact(g, s);
@@ -224,7 +208,10 @@ SwingEvaluation SwingCost::evaluate(const std::vector<double>& x_in, int worker)
     const golfer::SwingResult swing = golfer::simulateSwing(
         *w.system, [&monitor](const golfer::GolferSystem& g, const SimTK::State& s) {
           monitor.observe(g, s);
-          return false;
+          // Once the checks have ended the face is past the window, where
+          // no impact point lies: the cost is settled, the rest of the
+          // follow-through need not be integrated.
+          return monitor.report().checks_ended_s >= 0.0;
         });
     const golfer::FeasibilityReport& f = monitor.report();
     r.min_window_distance_m = f.min_window_distance_m;
@@ -238,7 +225,7 @@ SwingEvaluation SwingCost::evaluate(const std::vector<double>& x_in, int worker)
     r.intersection_time_s = f.intersection_time_s;
     r.peak_clubhead_speed_mps = swing.peak_clubhead_speed_mps;
     r.max_loop_error_m = swing.max_loop_error_m;
-    r.simulated_time_s = m_setup.swing.duration_s;
+    r.simulated_time_s = swing.stopped_at_s >= 0.0 ? swing.stopped_at_s : m_setup.swing.duration_s;
     // Sec. 3.5.3's if/else, worst first; each level's amount is capped
     // below the gap to the next level.
     if (m_setup.enforce_range_of_motion && f.joints_beyond_rom > 0) {

@@ -221,6 +221,29 @@ YamlMap YamlMap::map(const std::string& key) const {
   return YamlMap(shared);
 }
 
+std::vector<YamlMap> YamlMap::maps(const std::string& key, size_t min_count, size_t max_count) const {
+  m_impl->read_keys.insert(key);
+  const YAML::Node n = m_impl->node[key];
+  const std::string expected = "a list of " + std::to_string(min_count) + " to " +
+                               std::to_string(max_count) + " mappings";
+  if (!n) fail(key, "required key is missing (" + expected + ")");
+  if (!n.IsSequence() || n.size() < min_count || n.size() > max_count) fail(key, "expected " + expected);
+  std::vector<YamlMap> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const YAML::Node item = n[i];
+    auto impl = std::make_unique<Impl>();
+    impl->source = m_impl->source;
+    impl->path = m_impl->keyPath(key) + "[" + std::to_string(i + 1) + "]";
+    impl->section_line = item.Mark().line >= 0 ? item.Mark().line + 1 : m_impl->line(key);
+    impl->node = item;
+    if (!item.IsMap()) YamlMap(std::move(impl)).fail("", "expected a mapping of keys");
+    std::shared_ptr<Impl> shared = std::move(impl);
+    m_impl->children.push_back(shared);
+    out.push_back(YamlMap(shared));
+  }
+  return out;
+}
+
 bool YamlMap::isMap(const std::string& key) const {
   const YAML::Node n = m_impl->node[key];
   return n && n.IsMap();

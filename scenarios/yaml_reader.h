@@ -62,6 +62,9 @@ public:
 
   YamlMap map(const std::string& key) const;
   std::optional<YamlMap> optionalMap(const std::string& key) const;
+  /// A sequence of mappings, its length within [min, max]; messages call
+  /// the i-th (1-based) `key[i]`.
+  std::vector<YamlMap> maps(const std::string& key, size_t min_count, size_t max_count) const;
 
   /// Throws for the first key present in this map that nothing asked for.
   void finish() const;

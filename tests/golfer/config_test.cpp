@@ -90,7 +90,9 @@ TEST(GolferYaml, RangeOfMotionDegreesReplaceTheNamedJointsOnly) {
   EXPECT_NEAR(c.golfer.range_of_motion[golfer::kLeadWristUlnRad].second, 45 * M_PI / 180, 1e-12);
   EXPECT_NEAR(c.golfer.range_of_motion[golfer::kLeadWristUlnRad].first, -35 * M_PI / 180, 1e-12);
   for (int j = 0; j < golfer::kNumCoords; ++j)
-    if (j != golfer::kLeadWristUlnRad) EXPECT_EQ(c.golfer.range_of_motion[j], defaults[j]) << j;
+    if (j != golfer::kLeadWristUlnRad) {
+      EXPECT_EQ(c.golfer.range_of_motion[j], defaults[j]) << j;
+    }
   std::string e = errorOf("range_of_motion_deg:\n  lead_wrist_deviation: [40, 30]\n");
   EXPECT_NE(e.find("test.yaml:2"), std::string::npos) << e;
   EXPECT_NE(e.find("min < max"), std::string::npos) << e;

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "core/input_error.h"
 #include "scenarios/club_config.h"
 #include "scenarios/golfer_config.h"
 #include "scenarios/optimize_task.h"
@@ -180,6 +181,87 @@ TEST(SlowOptimizeTask, ExplorationThenRestartsAnswerOnTheFullCost) {
   EXPECT_EQ(resumed.x_best, out.x_best);
   EXPECT_EQ(resumed.cost, out.cost);
   EXPECT_EQ(lines(killed + "/history.csv"), 1 + out.evaluations);
+}
+
+// A continuation (OptimizeOptions::continuation): each step a run of its
+// own, the first on a weaker shoulder, the next started from its best; the
+// answer is the last step's, scored on the scenario's own golfer; the
+// evaluations and history join the steps; a finished run resumed
+// evaluates nothing again.
+TEST(OptimizeTask, ContinuationStepsStartWhereThePreviousEnded) {
+  OptimizeOptions o = tiny();
+  o.max_evaluations = 48;
+  ContinuationStep weak, own;
+  weak.shoulder_total_torque_Nm = 115;
+  weak.share = own.share = 0.5;
+  o.continuation = {weak, own};
+  const std::string dir = scratchDir("continuation");
+  const OptimizeOutcome out = runOptimization(setup(), o, dir, false);
+  ASSERT_EQ(out.steps.size(), 2u);
+  EXPECT_EQ(out.steps[0].shoulder_total_torque_Nm, 115.0);
+  EXPECT_EQ(out.steps[1].shoulder_total_torque_Nm, setup().golfer.muscles.shoulder_total_torque_Nm);
+  EXPECT_EQ(out.evaluations, out.steps[0].evaluations + out.steps[1].evaluations);
+  EXPECT_EQ(out.steps[0].evaluations, 1 + 16);  // 24 each: the start, then two generations of 8
+  // Step 2 starts from step 1's best (schedule.yaml keeps 6 decimals).
+  const SwingCost own_cost(setup(), 1);
+  const std::vector<double> step1_best = own_cost.space().toVector(loadScheduleFile(dir + "/step_1/schedule.yaml"));
+  std::ifstream start_file(dir + "/step_2/start_stage.json");
+  const std::vector<double> step2_start = nlohmann::json::parse(start_file)["x_best"].get<std::vector<double>>();
+  ASSERT_EQ(step2_start.size(), step1_best.size());
+  for (std::size_t i = 0; i < step1_best.size(); ++i) EXPECT_NEAR(step2_start[i], step1_best[i], 1e-6) << i;
+  // The answer belongs to the scenario's own golfer.
+  SwingCost check(setup(), 1);
+  EXPECT_NEAR(check.evaluate(out.x_best, 0).cost, out.cost, 1e-9);
+  EXPECT_LE(out.cost, out.steps[1].cost + 1e-9);
+  // Joined history and results.
+  EXPECT_EQ(lines(dir + "/history.csv"), 1 + out.evaluations);
+  std::ifstream res(dir + "/results.json");
+  const auto j = nlohmann::json::parse(res);
+  EXPECT_EQ(j["evaluations"].get<int>(), out.evaluations);
+  ASSERT_EQ(j["continuation"].size(), 2u);
+  EXPECT_EQ(j["continuation"][0]["shoulder_total_Nm"].get<double>(), 115.0);
+  const OptimizeOutcome again = runOptimization(setup(), o, dir, true);
+  EXPECT_EQ(again.x_best, out.x_best);
+  EXPECT_EQ(again.cost, out.cost);
+  EXPECT_EQ(again.evaluations, out.evaluations);
+}
+
+// The scenario's optimize.continuation: steps read with the section's
+// search options as defaults; shares that do not sum to 1, or a last step
+// that is not the scenario's own golfer, are refused at their line.
+TEST(OptimizeTask, ContinuationIsReadAndCheckedAtItsLine) {
+  const auto read = [](const std::string& text) {
+    ScheduleSpaceOptions space;
+    const YamlMap root = YamlMap::loadString(text, "s.yaml");
+    OptimizeOptions o = readOptimizeOptions(root.map("optimize"), space);
+    root.finish();
+    return o;
+  };
+  const OptimizeOptions o = read(
+      "optimize:\n  initial_step: 0.05\n  continuation:\n"
+      "    - {shoulder_total_Nm: 115, share: 0.4, restarts: 1}\n    - {share: 0.6}\n");
+  ASSERT_EQ(o.continuation.size(), 2u);
+  EXPECT_EQ(o.continuation[0].shoulder_total_torque_Nm, 115.0);
+  EXPECT_EQ(o.continuation[0].restarts, 1);
+  EXPECT_EQ(o.continuation[1].shoulder_total_torque_Nm, 0.0);
+  EXPECT_EQ(o.continuation[1].initial_step, 0.05);
+  const auto message = [&](const std::string& text) {
+    try {
+      read(text);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("optimize:\n  continuation:\n    - {share: 0.4}\n    - {share: 0.5}\n").find("sum to 0.9"),
+            std::string::npos);
+  const std::string last = message(
+      "optimize:\n  continuation:\n    - {share: 0.4}\n    - {shoulder_total_Nm: 140, share: 0.6}\n");
+  EXPECT_NE(last.find("s.yaml:4: key 'optimize.continuation[2].shoulder_total_Nm'"), std::string::npos) << last;
+  const std::string typo = message(
+      "optimize:\n  continuation:\n    - {share: 0.4, inital_step: 0.1}\n    - {share: 0.6}\n");
+  EXPECT_NE(typo.find("s.yaml:3: unknown key 'optimize.continuation[1].inital_step'"), std::string::npos) << typo;
+  EXPECT_NE(message("optimize:\n  continuation: [{share: 1.0}]\n").find("2 to 50"), std::string::npos);
 }
 
 }  // namespace

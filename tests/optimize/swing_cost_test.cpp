@@ -110,6 +110,30 @@ TEST(SwingCost, OutOfOrderPointIsSimulatedRepairedAndPenalised) {
   EXPECT_DOUBLE_EQ(bad.cost, fixed.cost + kRepairWeight * d2 * (1.0 + std::fabs(fixed.cost)));
 }
 
+// Once the face has gone through the window and past its forward edge the
+// cost is settled: the swing stops there (it need not integrate the
+// follow-through), and loses no impact point by it. The same swing run to
+// t_sim, the follow-through checked, imposes the same impact.
+TEST(SwingCost, StopsOnceTheCostIsSettledLosingNoImpactPoint) {
+  SwingCost& cost = sharedCost();
+  const SwingEvaluation stopped = cost.evaluate(optimisedNominal(cost), 0);
+  SwingOptimizationSetup to_end = nominalScenarioSetup();
+  to_end.check_follow_through = true;
+  SwingCost whole_cost(to_end, 1);
+  const SwingEvaluation whole = whole_cost.evaluate(optimisedNominal(whole_cost), 0);
+  ASSERT_TRUE(stopped.struck);
+  // The face reaches the window's forward edge (0.4 m past the ball) at
+  // 45 m/s within about 10 ms of impact: 1.2 s less the impact at ≈ 1.13 s
+  // leaves ≥ 40 ms not integrated.
+  EXPECT_GT(stopped.simulated_time_s, stopped.impact_time_s);
+  EXPECT_LT(stopped.simulated_time_s, stopped.impact_time_s + 0.03);
+  EXPECT_DOUBLE_EQ(whole.simulated_time_s, to_end.swing.duration_s);
+  EXPECT_EQ(stopped.window_points, whole.window_points);
+  EXPECT_EQ(stopped.impact_time_s, whole.impact_time_s);
+  EXPECT_EQ(stopped.carry_yd, whole.carry_yd);
+  EXPECT_EQ(stopped.offline_yd, whole.offline_yd);
+}
+
 // The search tests the ranges of motion rom_search_margin_rad inside the
 // golfer's, so that its optimum, pressed against a limit, stays inside it
 // when a drive samples the swing more finely: the optimised nominal passes

@@ -108,8 +108,9 @@ TEST(SweepRun, TwoTeesWriteComparisonRowsEqualToEachVariantAlone) {
     }
   }
   // When the nominal swing strikes both balls, the lower one launches differently.
-  if (alone4["launch_angle_deg"].is_number() && alone38["launch_angle_deg"].is_number())
+  if (alone4["launch_angle_deg"].is_number() && alone38["launch_angle_deg"].is_number()) {
     EXPECT_NE(cell(csv, 1, "launch_angle_deg"), cell(csv, 2, "launch_angle_deg"));
+  }
 
   const std::string md = test_support::slurpFile(dir / "sweep" / "comparison.md");
   EXPECT_THAT(md, HasSubstr("| key | tee4 | thesis | Δ | tee_short | thesis | Δ |"));
@@ -166,10 +167,12 @@ TEST(SweepRun, ResumedOptimizeVariantContinuesFromItsCheckpoints) {
   const std::string base = std::string(GOLFDRIVE_SOURCE_DIR) + "/scenarios/optimize_nominal.yaml";
   const SweepScenario sweep = parseSweepScenario(
       "name: one\ntask: sweep\nbase: " + base + "\nvariants:\n  - name: short_club\n"
-      "    set: {club.length_in: 44}\n",
+      "    set: {club.length_in: 44, optimize: {algorithm: cmaes}}\n",
       "one.yaml", "");
   SweepRunOptions options;
-  options.max_evaluations = 20;  // one CMA-ES generation: the test is about the files
+  // One run of one CMA-ES generation (the base's continuation replaced: its
+  // steps would get a share of 20 each): the test is about the files.
+  options.max_evaluations = 20;
   const std::string out = (dir / "sweep").string();
   const std::vector<SweepRow> first = runSweep(sweep, out, options);
   const fs::path variant = dir / "sweep" / "short_club";
