@@ -5,11 +5,12 @@
 # no other file.
 #
 # Schedule provenance: scenarios/schedules/optimised_nominal.yaml (its
-# header gives the searches): golfdrive optimize under the thesis's full
-# Sec. 3.5 cost, feasible, 104.7 mph and 273 yd carry. The tee offsets put
-# the ball where the optimiser imposed its centre-face impact (Sec. 3.5.3's
-# ball window), as `golfdrive window` reports:
-#   t = 1.1268 s, clubhead 104.7 mph: ball_x_offset_mm 201.7, ball_z_offset_mm -97.0
+# header gives the search): golfdrive optimize scenarios/optimize_nominal.yaml,
+# from Table 4.4 under the thesis's full Sec. 3.5 cost, feasible, 106.9 mph
+# and 282.9 yd carry. The tee offsets put the ball where the optimiser
+# imposed its centre-face impact (Sec. 3.5.3's ball window), as
+# `golfdrive window` reports:
+#   t = 1.1763 s, clubhead 106.9 mph: ball_x_offset_mm 172.7, ball_z_offset_mm -112.3
 name: nominal_drive
 description: Default golfer, driver A1 at 46 in (rigid), 4 in tee; optimised schedule
 task: simulate
@@ -50,36 +51,36 @@ club:
     loft_deg: 10.5                 # Table 4.2
     mass_g: 204.35                 # chosen for swingweight D3
 schedule:
-  pelvis_bs_off_s: 0.780582
-  pelvis_ds_off_s: 1.259372
-  torso_bs_off_s: 0.785940
-  torso_ds_off_s: 1.137942
-  shoulder_bs_off_s: 0.842167
-  shoulder_ds_on_s: 0.863397
-  shoulder_ds_off_s: 1.300775
-  elbow_bs_on_s: 0.559375
-  elbow_bs_off_s: 0.718000
-  elbow_ds_on_s: 0.681811
-  elbow_ds_off_s: 1.005932
-  forearm_bs_on_s: 0.073627
-  forearm_bs_off_s: 0.149465
-  forearm_ds_on_s: 0.912655
-  forearm_ds_off_s: 1.157619
-  wrist_bs_on_s: 0.240000
-  wrist_bs_off_s: 0.398661
-  wrist_ds_on_s: 1.169712
-  wrist_ds_off_s: 1.286424
-  lead_ratio_bs: 0.920431
+  pelvis_bs_off_s: 0.837734
+  pelvis_ds_off_s: 1.058652
+  torso_bs_off_s: 0.847253
+  torso_ds_off_s: 1.289077
+  shoulder_bs_off_s: 0.863947
+  shoulder_ds_on_s: 0.932386
+  shoulder_ds_off_s: 1.310242
+  elbow_bs_on_s: 0.297171
+  elbow_bs_off_s: 0.742384
+  elbow_ds_on_s: 0.686123
+  elbow_ds_off_s: 1.029759
+  forearm_bs_on_s: 0.087769
+  forearm_bs_off_s: 0.637104
+  forearm_ds_on_s: 0.998764
+  forearm_ds_off_s: 1.233220
+  wrist_bs_on_s: 0.198850
+  wrist_bs_off_s: 0.228569
+  wrist_ds_on_s: 0.935873
+  wrist_ds_off_s: 0.950372
+  lead_ratio_bs: 0.911965
   lead_ratio_ds: 1.200000
-  trail_ratio_bs: 0.946844
+  trail_ratio_bs: 1.144306
   trail_ratio_ds: 1.200000
-  pelvis_mfg_on_s: 0.406257
-  pelvis_mfg_off_s: 0.830905
+  pelvis_mfg_on_s: 0.484316
+  pelvis_mfg_off_s: 0.971700
 schedule_provenance: golfdrive optimize, thesis Sec. 3.5 cost (scenarios/schedules/optimised_nominal.yaml)
 tee:
   length_in: 4
-  ball_x_offset_mm: 201.7
-  ball_z_offset_mm: -97.0
+  ball_x_offset_mm: 172.7
+  ball_z_offset_mm: -112.3
 impact:
   model: petersen_mcphee_adjusted
 swing:

@@ -1,14 +1,19 @@
 # The nominal optimisation (thesis Sec. 3.5, issue "optimal control"): the
 # default golfer with driver A1 length-scaled to 46 in (Sec. 5.1; 8 g butt
-# counterweight, D3) as a rigid body on a 4 in tee. The start point is the
-# optimised nominal schedule (a run never answers worse than its start,
-# docs/optimize.md); the experiments of scenarios/experiments/ re-optimise
-# each variant from it. 14,000 evaluations: about 16 min on two threads.
+# counterweight, D3) as a rigid body on a 4 in tee, from Table 4.4's
+# schedule. A continuation on the shoulder torque (docs/optimize.md
+# "Continuation"): the search starts on a weaker golfer (T_s 115 N.m),
+# whose exploration finds swings that strike the ball and whose full-cost
+# rounds pull them inside the ranges of motion, then follows the optimum as
+# T_s rises to the golfer's own 160 N.m (Table 3.1). 24,000 evaluations:
+# 24.6 min on two threads, giving schedules/optimised_nominal.yaml (106.9
+# mph, 282.9 yd; its header has every step). The experiments of
+# scenarios/experiments/ optimise each variant the same way.
 #   golfdrive optimize scenarios/optimize_nominal.yaml --out results/optimize --threads 2
 name: optimize_nominal
 description: Swing-timing optimisation, default golfer, driver A1 (rigid), 4 in tee
 task: optimize
-seed: 1
+seed: 3                          # docs/optimize.md: the seed decides which basin step 1 explores
 golfer: golfers/default.yaml
 club:
   name: thesis driver A1 (representative), rigid
@@ -18,11 +23,20 @@ club:
   head:
     loft_deg: 10.5
     mass_g: 204.35
-schedule: schedules/optimised_nominal.yaml
-schedule_provenance: start point of the search (the optimised nominal schedule)
+schedule: schedules/table_4_4.yaml
+schedule_provenance: start point of the search (thesis Table 4.4)
 tee:
   length_in: 4
 optimize:
   algorithm: cmaes
   local_stage: true
-  max_evals: 14000
+  max_evals: 24000
+  explore_rounds: 1
+  continuation:
+    - {shoulder_total_Nm: 115, share: 0.20, explore_share: 0.3, restarts: 2, global_share: 0.9}
+    - {shoulder_total_Nm: 115, share: 0.12, explore_share: 0, restarts: 1, global_share: 0.4, initial_step: 0.05}
+    - {shoulder_total_Nm: 125, share: 0.08, explore_share: 0, restarts: 1, global_share: 0.4, initial_step: 0.03}
+    - {shoulder_total_Nm: 135, share: 0.08, explore_share: 0, restarts: 1, global_share: 0.4, initial_step: 0.03}
+    - {shoulder_total_Nm: 145, share: 0.08, explore_share: 0, restarts: 1, global_share: 0.4, initial_step: 0.03}
+    - {share: 0.24, explore_share: 0, restarts: 1, global_share: 0.6, initial_step: 0.05}
+    - {share: 0.20, explore_share: 0, restarts: 1, global_share: 0.3, initial_step: 0.02}

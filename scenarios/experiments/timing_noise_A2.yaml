@@ -11,7 +11,7 @@
 # separately (Table 5.5); here both drivers swing the one optimised nominal
 # schedule until a per-driver optimum exists.
 # Tee: copied from scenarios/nominal_drive.yaml (4 in tee, ball offsets
-# 201.7 / -97.0 mm, where that schedule's centre-face impact sits in the thesis's
+# 172.7 / -112.3 mm, where that schedule's centre-face impact sits in the thesis's
 # ball window with the rigid 46 in A1, per `golfdrive window`). Re-copy
 # them when nominal_drive.yaml's offsets change; A2 is 1.25 in shorter than
 # that club, so check its window with `golfdrive window` on a simulate copy.
@@ -41,8 +41,8 @@ schedule: ../schedules/optimised_nominal.yaml
 schedule_provenance: golfdrive optimize, thesis Sec. 3.5 cost (scenarios/schedules/optimised_nominal.yaml)
 tee:
   length_in: 4
-  ball_x_offset_mm: 201.7          # scenarios/nominal_drive.yaml
-  ball_z_offset_mm: -97.0          # scenarios/nominal_drive.yaml
+  ball_x_offset_mm: 172.7          # scenarios/nominal_drive.yaml
+  ball_z_offset_mm: -112.3         # scenarios/nominal_drive.yaml
 impact:
   model: petersen_mcphee_adjusted
 swing:

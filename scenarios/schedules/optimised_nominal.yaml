@@ -1,50 +1,50 @@
 # Optimised nominal schedule: the elite drive of the thesis's nominal setup
 # (Sec. 5.1): default golfer (`vector` shoulder split), driver A1
 # length-scaled to 46 in, rigid club, 4 in tee (3.5 in above the ground);
-# Table 3.3 address posture (golfer/address.cpp). Found under the thesis's
-# full Sec. 3.5 cost (ranges of motion, segment intersections and ground
-# checked from takeaway to impact) by a continuation on the shoulder torque
-# T_s (golfer key isometric_torques_Nm.shoulder_total), each run started
-# from the previous run's schedule, the first from the earlier nominal
-# schedule (91.7 mph, found with the `sum` split; docs/optimize.md):
-#   golfdrive optimize SCENARIO --threads 2 --seed 1 --explore-share 0 --restarts 1
-# on scenarios/optimize_nominal.yaml with that golfer and schedule and
-# `optimize: {max_evals: N, global_share: G, initial_step: S}`:
-#   T_s 115 N·m, N 2000, G 0.4, S 0.03: 1,989 evaluations, 107 s: 92.9 mph, 222.6 yd
-#   T_s 125: 1,985, 110 s: 96.5 mph, 245.5 yd
-#   T_s 135: 1,968, 76 s: 95.6 mph, 234.4 yd
-#   T_s 145: 1,972, 79 s: 92.5 mph, 236.3 yd
-#   T_s 160 (Table 3.1), N 6000, G 0.6, S 0.05: 5,957, 332 s: 104.2 mph, 271.4 yd
-#   T_s 160, N 4000, G 0.5, S 0.03: 4,000, 225 s: 104.4 mph, 272.4 yd
-#   T_s 160, N 3000, G 0.1, S 0.01, search margin 0.005 rad on every range
-#     (rom_search_margin_rad): 2,987, 189 s
-# 20,858 evaluations, 1,118 s (18.6 min) in all on two threads. Result
-# under the full cost: feasible; centre-face impact imposed in the ball
-# window at 1.1267 s: clubhead 104.7 mph, attack 13.4, path -2.6, face -2.3
-# deg; ball 154.8 mph (smash 1.48), launch 17.5 deg up, backspin 1825 rpm,
-# sidespin 8 rpm; carry 273.2 yd, offline 10.5 yd left.
-pelvis_bs_off_s: 0.780582
-pelvis_ds_off_s: 1.259372
-torso_bs_off_s: 0.785940
-torso_ds_off_s: 1.137942
-shoulder_bs_off_s: 0.842167
-shoulder_ds_on_s: 0.863397
-shoulder_ds_off_s: 1.300775
-elbow_bs_on_s: 0.559375
-elbow_bs_off_s: 0.718000
-elbow_ds_on_s: 0.681811
-elbow_ds_off_s: 1.005932
-forearm_bs_on_s: 0.073627
-forearm_bs_off_s: 0.149465
-forearm_ds_on_s: 0.912655
-forearm_ds_off_s: 1.157619
-wrist_bs_on_s: 0.240000
-wrist_bs_off_s: 0.398661
-wrist_ds_on_s: 1.169712
-wrist_ds_off_s: 1.286424
-lead_ratio_bs: 0.920431
+# Table 3.3 address posture (golfer/address.cpp). Found from Table 4.4 under
+# the thesis's full Sec. 3.5 cost (ranges of motion, segment intersections
+# and ground checked from takeaway to impact) by one command,
+#   golfdrive optimize scenarios/optimize_nominal.yaml --out DIR --threads 2
+# a continuation on the shoulder torque T_s (docs/optimize.md
+# "Continuation"; seed 3, 2 threads), each step started from the previous
+# step's best:
+#   1. T_s 115 N.m, 4,800 evaluations (exploration, two full-cost rounds,
+#      pattern search): 4,797, 339 s, still 1 joint past its range
+#   2. T_s 115, 2,880: 2,875, 186 s: feasible, 72.2 mph, 155.9 yd
+#   3. T_s 125, 1,920: 1,888, 110 s: 89.2 mph, 207.6 yd
+#   4. T_s 135, 1,920: 1,898, 125 s: 94.7 mph, 233.2 yd
+#   5. T_s 145, 1,920: 1,901, 109 s: 99.0 mph, 252.4 yd
+#   6. T_s 160 (Table 3.1), 5,760: 5,755, 321 s: 105.1 mph, 275.3 yd
+#   7. T_s 160, 4,800: 4,787, 284 s: 106.9 mph, 282.9 yd
+# 23,901 evaluations, 1,475 s (24.6 min) on two threads; within 1 yd of
+# the best after 22,789. Result under the full cost: feasible; centre-face
+# impact imposed in the ball window at 1.1763 s: clubhead 106.9 mph, attack
+# 15.2, path 4.6, face 3.5 deg; ball 158.2 mph (smash 1.48), launch 18.8 deg
+# up, backspin 1706 rpm, sidespin -297 rpm; carry 282.9 yd, offline 1.7 yd
+# right. (Thesis Table 5.5, A1: 108.2 mph, 13.4 / 6.8 / 3.1 deg, 159.3 mph,
+# 19.7 deg, 2110 / -357 rpm, 281 yd, 0.5 yd left.)
+pelvis_bs_off_s: 0.837734
+pelvis_ds_off_s: 1.058652
+torso_bs_off_s: 0.847253
+torso_ds_off_s: 1.289077
+shoulder_bs_off_s: 0.863947
+shoulder_ds_on_s: 0.932386
+shoulder_ds_off_s: 1.310242
+elbow_bs_on_s: 0.297171
+elbow_bs_off_s: 0.742384
+elbow_ds_on_s: 0.686123
+elbow_ds_off_s: 1.029759
+forearm_bs_on_s: 0.087769
+forearm_bs_off_s: 0.637104
+forearm_ds_on_s: 0.998764
+forearm_ds_off_s: 1.233220
+wrist_bs_on_s: 0.198850
+wrist_bs_off_s: 0.228569
+wrist_ds_on_s: 0.935873
+wrist_ds_off_s: 0.950372
+lead_ratio_bs: 0.911965
 lead_ratio_ds: 1.200000
-trail_ratio_bs: 0.946844
+trail_ratio_bs: 1.144306
 trail_ratio_ds: 1.200000
-pelvis_mfg_on_s: 0.406257
-pelvis_mfg_off_s: 0.830905
+pelvis_mfg_on_s: 0.484316
+pelvis_mfg_off_s: 0.971700
