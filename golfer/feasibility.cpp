@@ -153,7 +153,8 @@ struct FeasibilityMonitor::Impl {
   bool prev_face_in_downswing = false;
   bool check_follow_through = false;
   bool went_through_window = false;  ///< the face's path has pierced the window
-  bool swing_over = false;  ///< ... and then passed its forward edge (checks stopped)
+  /// ... and then passed its forward edge: the checks have stopped.
+  bool swingOver() const { return report.checks_ended_s >= 0.0; }
   mutable FeasibilityReport report;
 
   SimTK::Vec3 point(const CapsuleEnd& e) const {
@@ -228,11 +229,9 @@ void FeasibilityMonitor::Impl::observeWindow(double t) {
   // forward edge. A face that passes that edge elsewhere (high, or wide) has
   // not reached the ball: its swing is checked to the end.
   if (in_downswing && report.min_window_distance_m == 0.0) went_through_window = true;
-  if (went_through_window && !check_follow_through && !swing_over &&
-      face[0] > window.p_GFaceAtAddress_m.x + window.forward_m) {
-    swing_over = true;
+  if (went_through_window && !check_follow_through && !swingOver() &&
+      face[0] > window.p_GFaceAtAddress_m.x + window.forward_m)
     report.checks_ended_s = t;
-  }
 }
 
 FeasibilityMonitor::FeasibilityMonitor(const GolferSystem& golfer, const BallWindow& window,
@@ -280,7 +279,7 @@ void FeasibilityMonitor::observe(const GolferSystem&, const SimTK::State& state)
   const double t = state.getTime();
   const double dt = m.have_prev ? std::max(0.0, t - m.prev_t) : 0.0;
   for (int i = 0; i < kNumGeomFrames; ++i) m.X_GF[i] = m.bodies[i]->getBodyTransform(state);
-  if (!m.swing_over) {  // the step that ends the swing is still checked
+  if (!m.swingOver()) {  // the step that ends the swing is still checked
     m.observeRom(state, t);
     m.observeSegments(dt);
     m.observeGround();
@@ -324,7 +323,7 @@ void FeasibilityMonitor::reset(const BallWindow& window, double downswing_start_
   std::fill(m.pair_time.begin(), m.pair_time.end(), 0.0);
   std::fill(m.was_in.begin(), m.was_in.end(), 0);
   std::fill(m.ever_in.begin(), m.ever_in.end(), 0);
-  m.have_prev = m.prev_face_in_downswing = m.swing_over = m.went_through_window = false;
+  m.have_prev = m.prev_face_in_downswing = m.went_through_window = false;
 }
 
 const std::vector<double>& FeasibilityMonitor::pairClearances_m() const {

@@ -20,8 +20,8 @@ namespace {
 
 // Appends a step's history.csv rows to `out` (its header first if `out` is
 // empty), the evaluations numbered on from `offset` and each stage named
-// "stepK:<round>". Returns the rows appended.
-int appendStepHistory(const std::string& step_csv, int step, int offset, std::string& out) {
+// "stepK:<round>".
+void appendStepHistory(const std::string& step_csv, int step, int offset, std::string& out) {
   std::ifstream in(step_csv);
   if (!in) throw std::runtime_error("continuation: " + step_csv + " is missing");
   std::string line;
@@ -33,7 +33,6 @@ int appendStepHistory(const std::string& step_csv, int step, int offset, std::st
     if (comma == std::string::npos) continue;
     out += std::to_string(offset + ++rows) + ",step" + std::to_string(step) + ":" + line.substr(comma + 1) + "\n";
   }
-  return rows;
 }
 
 OptimizeOptions stepOptions(const OptimizeOptions& o, const ContinuationStep& c, int step) {
@@ -62,7 +61,8 @@ OptimizeOutcome runContinuation(const SwingOptimizationSetup& setup, const Optim
   std::filesystem::create_directories(out_dir);
   const int n_steps = int(o.continuation.size());
   SwingOptimizationSetup step_setup = setup;
-  OptimizeOutcome out;
+  std::vector<OptimizeOutcome::Step> steps;
+  OptimizeOutcome last;
   std::string history;
   int evaluations_before = 0, global_evaluations = 0, explore_evaluations = 0;
   for (int k = 0; k < n_steps; ++k) {
@@ -84,13 +84,11 @@ OptimizeOutcome runContinuation(const SwingOptimizationSetup& setup, const Optim
         progress(q);
       };
     const OptimizeOutcome r = runOptimization(step_setup, so, dir, resume, step_progress);
-    out.steps.push_back({step_setup.golfer.muscles.shoulder_total_torque_Nm, r.evaluations, r.wall_s, r.cost, r.best});
+    steps.push_back({step_setup.golfer.muscles.shoulder_total_torque_Nm, r.evaluations, r.wall_s, r.cost, r.best});
     appendStepHistory(dir + "/history.csv", k + 1, evaluations_before, history);
     if (k + 1 == n_steps) {
-      const std::vector<OptimizeOutcome::Step> steps = std::move(out.steps);
-      out = r;
-      out.steps = steps;
-      out.evaluations_to_within_1yd = evaluations_before + r.evaluations_to_within_1yd;
+      last = r;
+      last.evaluations_to_within_1yd += evaluations_before;
     }
     evaluations_before += r.evaluations;
     global_evaluations += r.global_evaluations;
@@ -100,15 +98,18 @@ OptimizeOutcome runContinuation(const SwingOptimizationSetup& setup, const Optim
     step_setup.start = r.schedule;
     if (setup.space.tee_height) step_setup.address.tee_height_m = r.best.tee_height_m;
   }
+  // The last step's answer, with the counts of the whole continuation.
+  OptimizeOutcome out = std::move(last);
+  out.steps = std::move(steps);
   out.evaluations = evaluations_before;
   out.global_evaluations = global_evaluations;
   out.explore_evaluations = explore_evaluations;
   out.wall_s = elapsed();
 
-  const std::string last = out_dir + "/step_" + std::to_string(n_steps);
+  const std::string last_dir = out_dir + "/step_" + std::to_string(n_steps);
   writeFileAtomically(out_dir + "/history.csv", history);
   writeFileAtomically(out_dir + "/results.json", optimizeResultsJson(step_setup, o, out));
-  std::filesystem::copy_file(last + "/schedule.yaml", out_dir + "/schedule.yaml",
+  std::filesystem::copy_file(last_dir + "/schedule.yaml", out_dir + "/schedule.yaml",
                              std::filesystem::copy_options::overwrite_existing);
   return out;
 }

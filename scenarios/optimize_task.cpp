@@ -512,7 +512,7 @@ std::string optimizeResultsJson(const SwingOptimizationSetup& setup, const Optim
     nlohmann::json steps = nlohmann::json::array();
     for (std::size_t i = 0; i < out.steps.size(); ++i) {
       const OptimizeOutcome::Step& st = out.steps[i];
-      const ContinuationStep c = i < o.continuation.size() ? o.continuation[i] : ContinuationStep{};
+      const ContinuationStep& c = o.continuation.at(i);  // the options the step ran with
       steps.push_back({{"shoulder_total_Nm", st.shoulder_total_torque_Nm},
                        {"share", c.share},
                        {"global_share", c.global_share},

@@ -210,15 +210,18 @@ YamlMap YamlMap::map(const std::string& key) const {
   const YAML::Node n = m_impl->node[key];
   if (!n) fail(key, "required section is missing");
   if (!n.IsMap()) fail(key, "expected a mapping of keys");
-  auto impl = std::make_unique<Impl>();
+  return child(m_impl->keyPath(key), m_impl->line(key), n);
+}
+
+YamlMap YamlMap::child(const std::string& path, int line, const YAML::Node& node) const {
+  auto impl = std::make_shared<Impl>();
   impl->source = m_impl->source;
-  impl->path = m_impl->keyPath(key);
-  impl->section_line = m_impl->line(key);
-  impl->node = n;
-  std::shared_ptr<Impl> shared = std::move(impl);
+  impl->path = path;
+  impl->section_line = line;
+  impl->node = node;
   // The parent keeps the child's state so that finish() sees what was read.
-  m_impl->children.push_back(shared);
-  return YamlMap(shared);
+  m_impl->children.push_back(impl);
+  return YamlMap(impl);
 }
 
 std::vector<YamlMap> YamlMap::maps(const std::string& key, size_t min_count, size_t max_count) const {
@@ -231,15 +234,10 @@ std::vector<YamlMap> YamlMap::maps(const std::string& key, size_t min_count, siz
   std::vector<YamlMap> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
     const YAML::Node item = n[i];
-    auto impl = std::make_unique<Impl>();
-    impl->source = m_impl->source;
-    impl->path = m_impl->keyPath(key) + "[" + std::to_string(i + 1) + "]";
-    impl->section_line = item.Mark().line >= 0 ? item.Mark().line + 1 : m_impl->line(key);
-    impl->node = item;
-    if (!item.IsMap()) YamlMap(std::move(impl)).fail("", "expected a mapping of keys");
-    std::shared_ptr<Impl> shared = std::move(impl);
-    m_impl->children.push_back(shared);
-    out.push_back(YamlMap(shared));
+    YamlMap c = child(m_impl->keyPath(key) + "[" + std::to_string(i + 1) + "]",
+                      item.Mark().line >= 0 ? item.Mark().line + 1 : m_impl->line(key), item);
+    if (!item.IsMap()) c.fail("", "expected a mapping of keys");
+    out.push_back(std::move(c));
   }
   return out;
 }

@@ -79,6 +79,8 @@ public:
 private:
   struct Impl;
   explicit YamlMap(std::shared_ptr<Impl> impl);
+  /// A section of this map at key path `path` (line `line` in messages).
+  YamlMap child(const std::string& path, int line, const YAML::Node& node) const;
   static void finishImpl(const Impl& impl);
   std::shared_ptr<Impl> m_impl;
 };
