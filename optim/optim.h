@@ -13,16 +13,18 @@
 namespace golfdrive::optim {
 
 /// Calls task(i) for every i in [0, count), on `threads` worker threads
-/// (1 = the calling thread only). Indices are split into contiguous
-/// blocks, so each result depends only on its index, never on the thread
-/// count or timing. If tasks throw, the exception of the lowest failing
-/// index is rethrown after all workers stop (each worker abandons its own
-/// block at its first failure).
+/// (1 = the calling thread only). Each worker takes the next unclaimed
+/// index (dynamic scheduling: tasks of uneven cost keep both cores busy),
+/// so which thread runs an index depends on timing: a task's result must
+/// depend only on its index. If tasks throw, the exception of the lowest
+/// failing index is rethrown after all workers stop (indices below a
+/// failure still run, those above it may be skipped).
 void parallelFor(std::size_t count, int threads, const std::function<void(std::size_t)>& task);
 
 /// parallelFor that also passes the worker (0 .. threads−1) running each
 /// task, so callers can keep per-worker state (one simulation system per
-/// thread). Which worker runs an index depends only on count and threads.
+/// thread). That state must not change a task's result: which worker runs
+/// an index depends on timing.
 void parallelForWorkers(std::size_t count, int threads,
                         const std::function<void(std::size_t index, int worker)>& task);
 
