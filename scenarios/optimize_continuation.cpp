@@ -47,6 +47,7 @@ OptimizeOptions stepOptions(const OptimizeOptions& o, const ContinuationStep& c,
   so.initial_step = c.initial_step;
   so.explore_share = c.explore_share;
   so.restarts = c.restarts;
+  so.search_accuracy = c.search_accuracy;
   return so;
 }
 

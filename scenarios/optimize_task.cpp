@@ -157,6 +157,7 @@ OptimizeOptions readOptimizeOptions(const YamlMap& m, ScheduleSpaceOptions& spac
   o.local_time_halfwidth_s =
       1e-3 * m.number("local_time_halfwidth_ms", {1, 1000}, 1e3 * o.local_time_halfwidth_s);
   o.local_ratio_halfwidth = m.number("local_ratio_halfwidth", {0.001, 1.0}, o.local_ratio_halfwidth);
+  o.search_accuracy = m.number("search_accuracy", {1e-10, 1e-2}, o.search_accuracy);
   // The tee height is the one extra variable of its own: the ball's X/Z
   // position is where the window's best impact happens (Sec. 3.5.3, 5.3).
   space.tee_height = m.boolean("optimize_tee_height", space.tee_height);
@@ -177,6 +178,7 @@ OptimizeOptions readOptimizeOptions(const YamlMap& m, ScheduleSpaceOptions& spac
       c.initial_step = step.number("initial_step", {1e-4, 1.0}, o.initial_step);
       c.explore_share = step.number("explore_share", {0.0, 0.9}, o.explore_share);
       c.restarts = step.integer("restarts", {1, 100}, o.restarts);
+      c.search_accuracy = step.number("search_accuracy", {1e-10, 1e-2}, o.search_accuracy);
       shares += c.share;
       o.continuation.push_back(c);
     }
@@ -246,7 +248,11 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
   if (!o.continuation.empty()) return runContinuation(setup, o, out_dir, resume, progress);
   const auto wall0 = Clock::now();
   std::filesystem::create_directories(out_dir);
-  SwingCost cost(setup, o.threads);
+  // The search's swings at the search accuracy; the answer is scored at
+  // the scenario's (below).
+  SwingOptimizationSetup search_setup = setup;
+  if (o.search_accuracy > 0) search_setup.swing.accuracy = o.search_accuracy;
+  SwingCost cost(search_setup, o.threads);
   const ScheduleSpace& space = cost.space();
   DetailStore details(out_dir + "/evaluation_details.txt");
   if (resume) details.load();
@@ -290,7 +296,7 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
   const int explore_budget = explore_raw >= 4 * int(space.size()) ? explore_raw : 0;
   std::vector<std::pair<std::string, optim::MinimizeResult>> rounds;
   if (explore_budget > 0) {
-    SwingOptimizationSetup explore_setup = setup;
+    SwingOptimizationSetup explore_setup = search_setup;
     explore_setup.enforce_range_of_motion = false;
     explore_setup.enforce_segment_intersections = false;
     SwingCost explore_cost(explore_setup, o.threads);
@@ -388,7 +394,11 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
   OptimizeOutcome out;
   out.x_best = x_best;
   out.schedule = space.toSchedule(x_best);
-  out.best = cost.evaluate(x_best, 0);  // the details of the best swing (deterministic re-run)
+  // The details of the best swing (a deterministic re-run), at the
+  // scenario's accuracy when the search used another.
+  out.best = search_setup.swing.accuracy == setup.swing.accuracy
+                 ? cost.evaluate(x_best, 0)
+                 : SwingCost(setup, 1).evaluate(x_best, 0);
   out.cost = out.best.cost;
   for (const auto& [name, r] : rounds) {
     out.evaluations += r.evaluations;
@@ -444,6 +454,17 @@ std::string scheduleYaml(const golfer::ActivationSchedule& s, const std::string&
   return out;
 }
 
+namespace {
+
+/// The integrator accuracy the answer was searched at: a continuation's
+/// last step's, else the run's (0 in the options: the scenario's).
+double searchAccuracy(const SwingOptimizationSetup& setup, const OptimizeOptions& o) {
+  const double a = o.continuation.empty() ? o.search_accuracy : o.continuation.back().search_accuracy;
+  return a > 0 ? a : setup.swing.accuracy;
+}
+
+}  // namespace
+
 std::string optimizeResultsJson(const SwingOptimizationSetup& setup, const OptimizeOptions& o,
                                 const OptimizeOutcome& out) {
   const SwingEvaluation& b = out.best;
@@ -454,7 +475,8 @@ std::string optimizeResultsJson(const SwingOptimizationSetup& setup, const Optim
   j["threads"] = o.threads;
   j["algorithm"] = o.algorithm + (o.local_stage ? "+pattern_search" : "");
   j["swing_integrator"] = {{"method", setup.swing.integrator}, {"accuracy", setup.swing.accuracy},
-                           {"loop_tolerance_m", setup.swing.constraint_tolerance}};
+                           {"loop_tolerance_m", setup.swing.constraint_tolerance},
+                           {"search_accuracy", searchAccuracy(setup, o)}};
   j["cost"] = out.cost;
   j["cost_level"] = costLevelName(b.level);
   // false only for the diagnostic --ignore-range-of-motion (not the thesis's cost).
@@ -519,6 +541,7 @@ std::string optimizeResultsJson(const SwingOptimizationSetup& setup, const Optim
                        {"initial_step", c.initial_step},
                        {"explore_share", c.explore_share},
                        {"restarts", c.restarts},
+                       {"search_accuracy", c.search_accuracy > 0 ? c.search_accuracy : setup.swing.accuracy},
                        {"evaluations", st.evaluations},
                        {"wall_time_s", st.wall_s},
                        {"cost", st.cost},

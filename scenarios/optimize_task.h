@@ -33,6 +33,7 @@ struct ContinuationStep {
   // The step's search (OptimizeOptions' meanings; default: the section's).
   double global_share = 0.75, initial_step = 0.15, explore_share = 0.3;
   int restarts = 3;
+  double search_accuracy = 0;  ///< OptimizeOptions::search_accuracy of the step
 };
 
 struct OptimizeOptions {
@@ -65,6 +66,12 @@ struct OptimizeOptions {
   double local_ratio_halfwidth = 0.1;     ///< Sec. 3.5.4
   double local_initial_mesh = 0.1;  ///< pattern search's first poll, fraction of the local box
   double local_minimum_mesh = 1e-3; ///< ≈ 0.15 ms on the ± 75 ms box
+  /// Integrator accuracy of the search's swings; 0: the scenario's (its
+  /// swing.accuracy). A looser one makes each evaluation cheaper (steps
+  /// ∝ accuracy^-1/4 or so: 1e-3 takes about 26 % fewer than 1e-4 on the
+  /// nominal swing, `golfdrive bench swing`); the answer is scored again at
+  /// the scenario's accuracy, so results.json always gives that swing.
+  double search_accuracy = 0;
   /// Empty: one run. Otherwise a continuation on the golfer's strength
   /// (docs/optimize.md "Continuation"): the steps run in order, each a run
   /// on its share of max_evaluations, in DIR/step_K, started from the
@@ -77,7 +84,7 @@ struct OptimizeOptions {
 /// Reads a scenario's `optimize:` section: algorithm (cmaes | ga),
 /// local_stage, max_evals, global_share, seed, threads, population,
 /// initial_step, local_time_halfwidth_ms, local_ratio_halfwidth,
-/// optimize_tee_height (bool), tee_height_min_in,
+/// search_accuracy, optimize_tee_height (bool), tee_height_min_in,
 /// tee_height_max_in (ball bottom above the ground). `space` receives the
 /// extra variables. Unknown keys are an InputError (YamlMap::finish).
 OptimizeOptions readOptimizeOptions(const YamlMap& optimize_section, ScheduleSpaceOptions& space);

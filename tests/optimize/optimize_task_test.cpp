@@ -98,6 +98,33 @@ TEST(OptimizeTask, NeverAnswersWorseThanItsStartPoint) {
   EXPECT_EQ(out.best.level, CostLevel::Feasible);
 }
 
+// A looser search accuracy: the search's swings take fewer integrator
+// steps, the answer is scored again at the scenario's accuracy (the same
+// swing as a run at that accuracy would report), and results.json names
+// both accuracies.
+TEST(OptimizeTask, SearchAccuracyScoresTheAnswerAtTheScenariosAccuracy) {
+  const SwingOptimizationSetup s = setup();
+  OptimizeOptions o = tiny();
+  o.search_accuracy = 1e-3;
+  const std::string dir = scratchDir("search_accuracy");
+  const OptimizeOutcome out = runOptimization(s, o, dir, false);
+  SwingCost fine(s, 1);
+  const SwingEvaluation again = fine.evaluate(out.x_best, 0);
+  EXPECT_EQ(out.cost, again.cost);
+  EXPECT_EQ(out.best.peak_clubhead_speed_mps, again.peak_clubhead_speed_mps);
+  SwingOptimizationSetup loose = s;
+  loose.swing.accuracy = 1e-3;
+  const SwingEvaluation searched = SwingCost(loose, 1).evaluate(out.x_best, 0);
+  EXPECT_NE(searched.peak_clubhead_speed_mps, again.peak_clubhead_speed_mps);  // another integration
+  // Both integrations of the same swing agree to the accuracy's order.
+  EXPECT_NEAR(searched.peak_clubhead_speed_mps, again.peak_clubhead_speed_mps,
+              1e-2 * again.peak_clubhead_speed_mps);
+  std::ifstream in(dir + "/results.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["swing_integrator"]["accuracy"].get<double>(), s.swing.accuracy);
+  EXPECT_EQ(j["swing_integrator"]["search_accuracy"].get<double>(), 1e-3);
+}
+
 TEST(SlowOptimizeTask, OneAndTwoThreadsGiveTheSameAnswer) {
   OptimizeOptions o = tiny();
   o.local_stage = true;
@@ -239,8 +266,11 @@ TEST(OptimizeTask, ContinuationIsReadAndCheckedAtItsLine) {
   };
   const OptimizeOptions o = read(
       "optimize:\n  initial_step: 0.05\n  continuation:\n"
-      "    - {shoulder_total_Nm: 115, share: 0.4, restarts: 1}\n    - {share: 0.6}\n");
+      "    - {shoulder_total_Nm: 115, share: 0.4, restarts: 1}\n"
+      "    - {share: 0.6, search_accuracy: 1.0e-3}\n");
   ASSERT_EQ(o.continuation.size(), 2u);
+  EXPECT_EQ(o.continuation[0].search_accuracy, 0.0);  // the scenario's
+  EXPECT_EQ(o.continuation[1].search_accuracy, 1e-3);
   EXPECT_EQ(o.continuation[0].shoulder_total_torque_Nm, 115.0);
   EXPECT_EQ(o.continuation[0].restarts, 1);
   EXPECT_EQ(o.continuation[1].shoulder_total_torque_Nm, 0.0);
@@ -262,6 +292,9 @@ TEST(OptimizeTask, ContinuationIsReadAndCheckedAtItsLine) {
       "optimize:\n  continuation:\n    - {share: 0.4, inital_step: 0.1}\n    - {share: 0.6}\n");
   EXPECT_NE(typo.find("s.yaml:3: unknown key 'optimize.continuation[1].inital_step'"), std::string::npos) << typo;
   EXPECT_NE(message("optimize:\n  continuation: [{share: 1.0}]\n").find("2 to 50"), std::string::npos);
+  const std::string loose = message(
+      "optimize:\n  continuation:\n    - {share: 0.4, search_accuracy: 0.1}\n    - {share: 0.6}\n");
+  EXPECT_NE(loose.find("s.yaml:3: key 'optimize.continuation[1].search_accuracy'"), std::string::npos) << loose;
 }
 
 }  // namespace
