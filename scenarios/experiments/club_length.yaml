@@ -2,7 +2,9 @@
 # length-scaled to 44, 46 and 48 in, a 4 in tee (3.5 in above the ground),
 # the activation timings optimised for carry (Sec. 3.5.1 cost) at each
 # length. Here the club's length_in changes and everything else of
-# optimize_nominal.yaml stays (one full optimisation per variant). The
+# optimize_from_nominal.yaml stays: each variant is optimised by a search
+# around the nominal optimum (3,000 evaluations, about 3 min on two
+# threads; docs/sweep.md says why not from Table 4.4). The
 # base's club has the default shaft profile (shaft/beam.h, 44 in raw); the
 # 48 in club installs 45.5 in of shaft, so all three take the same profile
 # on a 46 in raw shaft, cut to length at the tip (the rigid club's shaft
@@ -19,7 +21,7 @@
 name: club_length
 description: Optimised drives with driver A1 at 44, 46 and 48 in (thesis Sec. 5.1.1)
 task: sweep
-base: ../optimize_nominal.yaml
+base: ../optimize_from_nominal.yaml
 thesis_source: thesis Tables 5.1-5.2
 variants:
   - name: 44in

@@ -1,7 +1,9 @@
 # Thesis Sec. 5.1.2, "A reduction in allowable tee length": tees of 2, 3 and
 # 4 in (0.5 in of each in the ground), the 46 in version of driver A1 from
 # Sec. 5.1.1, the activation timings optimised for carry (Sec. 3.5.1 cost)
-# on each tee. One full optimisation per variant.
+# on each tee. Each variant is optimised by optimize_from_nominal.yaml's
+# search around the nominal optimum (3,000 evaluations, about 3 min on two
+# threads; docs/sweep.md says why not from Table 4.4).
 #   golfdrive sweep scenarios/experiments/tee_length.yaml --out results/tee_length --threads 2
 #
 # Published numbers: Table 5.3 (clubhead deliveries) and Table 5.4 (launch
@@ -10,7 +12,7 @@
 name: tee_length
 description: Optimised drives from 2, 3 and 4 in tees, driver A1 at 46 in (thesis Sec. 5.1.2)
 task: sweep
-base: ../optimize_nominal.yaml
+base: ../optimize_from_nominal.yaml
 thesis_source: thesis Tables 5.3-5.4
 variants:
   - name: 2in

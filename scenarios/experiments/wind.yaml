@@ -2,8 +2,10 @@
 # a 10 mph headwind (−X) and a 10 mph tailwind (+X), driver A1, the
 # activation timings and the tee height optimised together (the optimize
 # section's optimize_tee_height: the ball's bottom 1-3.5 in above the
-# ground, a 1.5-4 in tee) for carry under the Sec. 3.5.1 cost. One full
-# optimisation per variant.
+# ground, a 1.5-4 in tee) for carry under the Sec. 3.5.1 cost. Each
+# variant is optimised by optimize_from_nominal.yaml's search around the
+# nominal optimum (3,000 evaluations, about 3 min on two threads;
+# docs/sweep.md says why not from Table 4.4).
 #   golfdrive sweep scenarios/experiments/wind.yaml --out results/wind --threads 2
 #
 # Driver A1 at 46 in: the thesis's no-wind column (Tables 5.7-5.8) equals
@@ -21,7 +23,7 @@
 name: wind
 description: Optimised drives in still air, a 10 mph headwind and a 10 mph tailwind, tee height optimised (thesis Sec. 5.3)
 task: sweep
-base: ../optimize_nominal.yaml
+base: ../optimize_from_nominal.yaml
 thesis_source: thesis Tables 5.7-5.9
 variants:
   - name: no_wind
