@@ -6,9 +6,10 @@
 # whose exploration finds swings that strike the ball and whose full-cost
 # rounds pull them inside the ranges of motion, then follows the optimum as
 # T_s rises to the golfer's own 160 N.m (Table 3.1). 24,000 evaluations:
-# 24.6 min on two threads, giving schedules/optimised_nominal.yaml (106.9
-# mph, 282.9 yd; its header has every step). The experiments of
-# scenarios/experiments/ optimise each variant the same way.
+# 21.4 min on two threads (24.6 min on the same machine a session before),
+# giving schedules/optimised_nominal.yaml (106.9 mph, 282.9 yd; its header
+# has every step). The experiments of scenarios/experiments/ start from
+# that answer (optimize_from_nominal.yaml).
 #   golfdrive optimize scenarios/optimize_nominal.yaml --out results/optimize --threads 2
 name: optimize_nominal
 description: Swing-timing optimisation, default golfer, driver A1 (rigid), 4 in tee

@@ -17,7 +17,8 @@
 #   6. T_s 160 (Table 3.1), 5,760: 5,755, 321 s: 105.1 mph, 275.3 yd
 #   7. T_s 160, 4,800: 4,787, 284 s: 106.9 mph, 282.9 yd
 # 23,901 evaluations, 1,475 s (24.6 min) on two threads; within 1 yd of
-# the best after 22,789. Result under the full cost: feasible; centre-face
+# the best after 22,789. Run again a session later: this file byte for
+# byte, in 1,286 s (21.4 min). Result under the full cost: feasible; centre-face
 # impact imposed in the ball window at 1.1763 s: clubhead 106.9 mph, attack
 # 15.2, path 4.6, face 3.5 deg; ball 158.2 mph (smash 1.48), launch 18.8 deg
 # up, backspin 1706 rpm, sidespin -297 rpm; carry 282.9 yd, offline 1.7 yd
