@@ -4,17 +4,15 @@
 # contact"), the ball fixed where the optimal swing struck it.
 #   golfdrive noise scenarios/experiments/timing_noise_A1.yaml --out results/timing_noise_A1 --threads 2
 # Its twin timing_noise_A2.yaml swings driver A2 (1 in shorter, no 8 g butt
-# counterweight) under the same schedule and tee.
+# counterweight) with its own optimum and tee.
 #
-# Schedule: ../schedules/optimised_nominal.yaml, by reference, so this study
-# follows that file as it is re-optimised. The thesis optimised each driver
-# separately (Table 5.5); here both drivers swing the one optimised nominal
-# schedule until a per-driver optimum exists.
-# Tee: copied from scenarios/nominal_drive.yaml (4 in tee, ball offsets
-# 172.7 / -112.3 mm, where that schedule's centre-face impact sits in the thesis's
-# ball window with the rigid 46 in A1, per `golfdrive window`). Re-copy
-# them when nominal_drive.yaml's offsets change; check this club's window
-# with `golfdrive window` on a simulate copy of this file.
+# Schedule: ../schedules/optimised_A1.yaml, this driver's own optimum (thesis
+# Table 5.5; experiments/driver_optimum.yaml: a search around the rigid
+# nominal optimum with this flexible club), by reference.
+# Tee: the 4 in tee with the ball where that swing's centre-face impact
+# sits in the thesis's ball window with this club (`golfdrive window` on a
+# simulate copy of this file: ball offsets 233.2 / -87.5 mm). Find them
+# again when the schedule changes.
 #
 # Published numbers (signs of conventions.md: the thesis's R is +, L is −).
 # Table 5.5, the optimal drive, driver A1: clubhead_speed_mph 108.2,
@@ -32,17 +30,17 @@
 #   (strike_distance_mm); the mis-hits spread from high toe to low heel
 #   (Fig. 5.3; summary.json strike_pattern).
 name: timing_noise_A1
-description: Driver A1, optimised nominal schedule, 100 swings with ±6 ms timing noise (thesis Sec. 5.2)
+description: Driver A1, its optimised schedule, 100 swings with ±6 ms timing noise (thesis Sec. 5.2)
 task: noise
 seed: 1
 golfer: ../golfers/default.yaml
 club: ../clubs/A1.yaml
-schedule: ../schedules/optimised_nominal.yaml
-schedule_provenance: golfdrive optimize, thesis Sec. 3.5 cost (scenarios/schedules/optimised_nominal.yaml)
+schedule: ../schedules/optimised_A1.yaml
+schedule_provenance: golfdrive sweep scenarios/experiments/driver_optimum.yaml, variant A1 (thesis Sec. 3.5 cost)
 tee:
   length_in: 4
-  ball_x_offset_mm: 172.7          # scenarios/nominal_drive.yaml
-  ball_z_offset_mm: -112.3         # scenarios/nominal_drive.yaml
+  ball_x_offset_mm: 233.2          # golfdrive window, this schedule and club
+  ball_z_offset_mm: -87.5          # golfdrive window, this schedule and club
 impact:
   model: petersen_mcphee_adjusted
 swing:

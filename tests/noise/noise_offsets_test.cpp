@@ -207,23 +207,17 @@ TEST(NoiseScenarioFile, TheThesisExperimentsReadTheirClubsScheduleAndTee) {
   const std::string dir = std::string(GOLFDRIVE_SOURCE_DIR) + "/scenarios/";
   const NoiseScenario a1 = loadNoiseFile(dir + "experiments/timing_noise_A1.yaml");
   const NoiseScenario a2 = loadNoiseFile(dir + "experiments/timing_noise_A2.yaml");
-  const Timings schedule = timingsOf(loadScheduleFile(dir + "schedules/optimised_nominal.yaml"));
+  // Each driver swings its own optimum (thesis Table 5.5).
+  EXPECT_EQ(timingsOf(a1.drive.drive.schedule), timingsOf(loadScheduleFile(dir + "schedules/optimised_A1.yaml")));
+  EXPECT_EQ(timingsOf(a2.drive.drive.schedule), timingsOf(loadScheduleFile(dir + "schedules/optimised_A2.yaml")));
+  EXPECT_NE(timingsOf(a1.drive.drive.schedule), timingsOf(a2.drive.drive.schedule));
   for (const NoiseScenario* s : {&a1, &a2}) {
     EXPECT_EQ(s->noise.swings, 100);  // thesis Sec. 5.2
     EXPECT_DOUBLE_EQ(s->noise.timing_halfwidth_s, 0.006);
-    EXPECT_EQ(timingsOf(s->drive.drive.schedule), schedule);
     EXPECT_NEAR(s->drive.drive.tee.length_m, 0.1016, 1e-12);
   }
   // Table 4.2: A2 is A1 one inch shorter.
   EXPECT_NEAR(a1.drive.drive.club.length_m - a2.drive.drive.club.length_m, 0.0254, 1e-9);
-  // The tee offsets are copies of the nominal drive's (the ball where the
-  // optimised schedule's face passes the window).
-  const Scenario nominal = loadScenarioFile(dir + "nominal_drive.yaml");
-  for (const NoiseScenario* s : {&a1, &a2}) {
-    const char* stale = "copy nominal_drive.yaml's tee offsets into scenarios/experiments/timing_noise_A*.yaml";
-    EXPECT_DOUBLE_EQ(s->drive.drive.tee.ball_x_offset_m, nominal.drive.tee.ball_x_offset_m) << stale;
-    EXPECT_DOUBLE_EQ(s->drive.drive.tee.ball_z_offset_m, nominal.drive.tee.ball_z_offset_m) << stale;
-  }
 }
 
 }  // namespace

@@ -7,11 +7,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "../common/command_log.h"
+#include "scenarios/drive.h"
 #include "scenarios/drive_report.h"
 #include "scenarios/noise_task.h"
 
@@ -62,6 +64,24 @@ protected:
     std::ofstream(g_noise_file) << text << "noise:\n  swings: 4\n";
   }
 };
+
+// The thesis's driver files: each driver's unperturbed swing (its own
+// optimised schedule, the ball teed where `golfdrive window` puts that
+// swing's centre-face impact) strikes the face centre. 1 mm: the tee
+// offsets are written to 0.1 mm and the window point is the optimiser's
+// imposed impact, the drive's the first contact it localises to 1 µs.
+TEST(NoiseExperimentFiles, EachDriverStrikesItsFaceCentreUnperturbed) {
+  for (const char* driver : {"A1", "A2"}) {
+    const NoiseScenario s = loadNoiseFile(std::string(GOLFDRIVE_SOURCE_DIR) +
+                                          "/scenarios/experiments/timing_noise_" + driver + ".yaml");
+    DriveSetup setup = s.drive.drive;
+    setup.swing.sample_interval_s = -1.0;  // no time series
+    const DriveResult r = simulateDrive(setup, prepareDrive(setup));
+    ASSERT_TRUE(r.strike_on_face) << driver;
+    EXPECT_LT(std::hypot(r.impact.toe_m, r.impact.up_m), 1e-3) << driver;
+    EXPECT_TRUE(r.flown) << driver;
+  }
+}
 
 TEST_F(NoiseRun, ZeroHalfWidthRepeatsTheNominalDriveExactly) {
   const fs::path dir = test_support::freshTempDir("noise", "zero");

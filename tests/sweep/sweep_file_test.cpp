@@ -171,6 +171,14 @@ TEST(SweepFile, ExperimentFilesParseAndEveryVariantIsAValidScenario) {
   const SweepScenario wind = loadSweepFile(kScenarios + "/experiments/wind.yaml");
   EXPECT_NEAR(variantScenario(wind, 1).drive.flight.wind.velocity_mps_InG.x, -units::mphToMps(10.0), 1e-9);
   EXPECT_NEAR(variantScenario(wind, 2).drive.flight.wind.velocity_mps_InG.x, units::mphToMps(10.0), 1e-9);
+  // The thesis's drivers for the noise study: flexible A1 and A2, one inch apart (Table 4.2).
+  const SweepScenario drivers = loadSweepFile(kScenarios + "/experiments/driver_optimum.yaml");
+  ASSERT_EQ(drivers.variants.size(), 2u);
+  const Scenario a1 = variantScenario(drivers, 0), a2 = variantScenario(drivers, 1);
+  EXPECT_EQ(a1.task, "optimize");
+  EXPECT_EQ(a1.drive.club_model, "flexible");
+  EXPECT_EQ(a2.drive.club_model, "flexible");
+  EXPECT_NEAR(a1.drive.club.length_m - a2.drive.club.length_m, units::inToM(1.0), 1e-9);
   const SweepScenario tee = loadSweepFile(kScenarios + "/experiments/tee_length.yaml");
   EXPECT_NEAR(variantScenario(tee, 0).drive.tee.length_m, units::inToM(2.0), 1e-12);
   EXPECT_NEAR(variantScenario(tee, 0).drive.club.length_m, units::inToM(46.0), 1e-12);
