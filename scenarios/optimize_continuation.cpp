@@ -43,11 +43,7 @@ OptimizeOptions stepOptions(const OptimizeOptions& o, const ContinuationStep& c,
     throw InputError("optimize.continuation[" + std::to_string(step) + "]: share " + std::to_string(c.share) +
                      " of " + std::to_string(o.max_evaluations) + " evaluations leaves " +
                      std::to_string(so.max_evaluations) + "; a step needs at least 20");
-  so.global_share = c.global_share;
-  so.initial_step = c.initial_step;
-  so.explore_share = c.explore_share;
-  so.restarts = c.restarts;
-  so.search_accuracy = c.search_accuracy;
+  static_cast<SearchOptions&>(so) = c;  // the step's search
   return so;
 }
 

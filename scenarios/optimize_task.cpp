@@ -141,23 +141,35 @@ std::string historyCsv(const ScheduleSpace& space, const DetailStore& details,
 
 }  // namespace
 
+namespace {
+
+/// The keys of SearchOptions in a run's section or a continuation step,
+/// each defaulting to `defaults`.
+SearchOptions readSearchOptions(const YamlMap& m, const SearchOptions& defaults) {
+  SearchOptions o = defaults;
+  o.global_share = m.number("global_share", {0.05, 1.0}, o.global_share);
+  o.explore_share = m.number("explore_share", {0.0, 0.9}, o.explore_share);
+  o.restarts = m.integer("restarts", {1, 100}, o.restarts);
+  o.initial_step = m.number("initial_step", {1e-4, 1.0}, o.initial_step);
+  o.search_accuracy = m.number("search_accuracy", {1e-10, 1e-2}, o.search_accuracy);
+  return o;
+}
+
+}  // namespace
+
 OptimizeOptions readOptimizeOptions(const YamlMap& m, ScheduleSpaceOptions& space) {
   OptimizeOptions o;
   o.algorithm = m.choice("algorithm", {"cmaes", "ga"}, o.algorithm);
   o.local_stage = m.boolean("local_stage", o.local_stage);
   o.max_evaluations = m.integer("max_evals", {20, 1e7}, o.max_evaluations);
-  o.global_share = m.number("global_share", {0.05, 1.0}, o.global_share);
-  o.explore_share = m.number("explore_share", {0.0, 0.9}, o.explore_share);
-  o.restarts = m.integer("restarts", {1, 100}, o.restarts);
+  static_cast<SearchOptions&>(o) = readSearchOptions(m, o);
   o.explore_rounds = m.integer("explore_rounds", {1, 10}, o.explore_rounds);
   o.seed = static_cast<unsigned long long>(m.integer("seed", {0, 2147483647}, int(o.seed)));
   o.threads = m.integer("threads", {1, 256}, o.threads);
   o.population = m.integer("population", {0, 100000}, o.population);
-  o.initial_step = m.number("initial_step", {1e-4, 1.0}, o.initial_step);
   o.local_time_halfwidth_s =
       1e-3 * m.number("local_time_halfwidth_ms", {1, 1000}, 1e3 * o.local_time_halfwidth_s);
   o.local_ratio_halfwidth = m.number("local_ratio_halfwidth", {0.001, 1.0}, o.local_ratio_halfwidth);
-  o.search_accuracy = m.number("search_accuracy", {1e-10, 1e-2}, o.search_accuracy);
   // The tee height is the one extra variable of its own: the ball's X/Z
   // position is where the window's best impact happens (Sec. 3.5.3, 5.3).
   space.tee_height = m.boolean("optimize_tee_height", space.tee_height);
@@ -172,13 +184,9 @@ OptimizeOptions readOptimizeOptions(const YamlMap& m, ScheduleSpaceOptions& spac
     const std::vector<YamlMap> steps = m.maps("continuation", 2, 50);
     for (const YamlMap& step : steps) {
       ContinuationStep c;
+      static_cast<SearchOptions&>(c) = readSearchOptions(step, o);  // default: the section's
       c.shoulder_total_torque_Nm = step.number("shoulder_total_Nm", {1.0, 1000.0}, 0.0);
       c.share = step.number("share", {0.001, 1.0});
-      c.global_share = step.number("global_share", {0.05, 1.0}, o.global_share);
-      c.initial_step = step.number("initial_step", {1e-4, 1.0}, o.initial_step);
-      c.explore_share = step.number("explore_share", {0.0, 0.9}, o.explore_share);
-      c.restarts = step.integer("restarts", {1, 100}, o.restarts);
-      c.search_accuracy = step.number("search_accuracy", {1e-10, 1e-2}, o.search_accuracy);
       shares += c.share;
       o.continuation.push_back(c);
     }

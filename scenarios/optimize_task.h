@@ -22,24 +22,9 @@
 
 namespace golfdrive::scenarios {
 
-/// One step of a continuation (OptimizeOptions::continuation): a run of
-/// its own, started from the previous step's best schedule.
-struct ContinuationStep {
-  /// The golfer's total shoulder torque T_s for this step (N·m, Eq. 3.3);
-  /// 0: the scenario golfer's own. The last step is always 0, so the answer
-  /// is the scenario's own problem.
-  double shoulder_total_torque_Nm = 0;
-  double share = 0;  ///< of OptimizeOptions::max_evaluations
-  // The step's search (OptimizeOptions' meanings; default: the section's).
-  double global_share = 0.75, initial_step = 0.15, explore_share = 0.3;
-  int restarts = 3;
-  double search_accuracy = 0;  ///< OptimizeOptions::search_accuracy of the step
-};
-
-struct OptimizeOptions {
-  std::string algorithm = "cmaes";  ///< global stage: "cmaes" or "ga"
-  bool local_stage = true;          ///< pattern search after the global stage
-  int max_evaluations = 4000;       ///< whole run (both stages)
+/// How a run searches, per run (OptimizeOptions) or per continuation step
+/// (ContinuationStep, defaulting to the run's).
+struct SearchOptions {
   double global_share = 0.75;       ///< of max_evaluations for the global stage
   /// Share of the global stage for a first exploration round on the cost
   /// without its range-of-motion and segment-intersection branches (the
@@ -51,27 +36,44 @@ struct OptimizeOptions {
   /// body (docs/optimize.md). 0 switches it off. Only full-cost rounds can
   /// supply the answer.
   double explore_share = 0.3;
-  /// Independent exploration rounds from the start point (seed + 100 k,
-  /// population doubled each round), sharing explore_share equally.
-  int explore_rounds = 3;
   /// Global rounds on the full cost, each restarted (fresh step size,
   /// seed + 1000 k) from the best point so far, sharing what is left of
   /// the global budget equally.
   int restarts = 3;
+  double initial_step = 0.15;       ///< CMA-ES σ0 / GA mutation, fraction of each range
+  /// Integrator accuracy of the search's swings; 0: the scenario's (its
+  /// swing.accuracy). A looser one makes each evaluation cheaper (1e-3
+  /// takes about 28 % fewer steps than 1e-4 on Table 4.4's swing, `golfdrive
+  /// bench swing`); the answer is scored again at the scenario's accuracy,
+  /// so results.json always gives that swing.
+  double search_accuracy = 0;
+};
+
+/// One step of a continuation (OptimizeOptions::continuation): a run of
+/// its own, started from the previous step's best schedule, with its own
+/// search options.
+struct ContinuationStep : SearchOptions {
+  /// The golfer's total shoulder torque T_s for this step (N·m, Eq. 3.3);
+  /// 0: the scenario golfer's own. The last step is always 0, so the answer
+  /// is the scenario's own problem.
+  double shoulder_total_torque_Nm = 0;
+  double share = 0;  ///< of OptimizeOptions::max_evaluations
+};
+
+struct OptimizeOptions : SearchOptions {
+  std::string algorithm = "cmaes";  ///< global stage: "cmaes" or "ga"
+  bool local_stage = true;          ///< pattern search after the global stage
+  int max_evaluations = 4000;       ///< whole run (both stages)
+  /// Independent exploration rounds from the start point (seed + 100 k,
+  /// population doubled each round), sharing explore_share equally.
+  int explore_rounds = 3;
   unsigned long long seed = 1;
   int threads = 1;
   int population = 0;               ///< 0: the algorithm's default
-  double initial_step = 0.15;       ///< CMA-ES σ0 / GA mutation, fraction of each range
   double local_time_halfwidth_s = 0.075;  ///< Sec. 3.5.4
   double local_ratio_halfwidth = 0.1;     ///< Sec. 3.5.4
   double local_initial_mesh = 0.1;  ///< pattern search's first poll, fraction of the local box
   double local_minimum_mesh = 1e-3; ///< ≈ 0.15 ms on the ± 75 ms box
-  /// Integrator accuracy of the search's swings; 0: the scenario's (its
-  /// swing.accuracy). A looser one makes each evaluation cheaper (steps
-  /// ∝ accuracy^-1/4 or so: 1e-3 takes about 26 % fewer than 1e-4 on the
-  /// nominal swing, `golfdrive bench swing`); the answer is scored again at
-  /// the scenario's accuracy, so results.json always gives that swing.
-  double search_accuracy = 0;
   /// Empty: one run. Otherwise a continuation on the golfer's strength
   /// (docs/optimize.md "Continuation"): the steps run in order, each a run
   /// on its share of max_evaluations, in DIR/step_K, started from the
