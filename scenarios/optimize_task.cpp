@@ -139,10 +139,6 @@ std::string historyCsv(const ScheduleSpace& space, const DetailStore& details,
   return out;
 }
 
-}  // namespace
-
-namespace {
-
 /// The keys of SearchOptions in a run's section or a continuation step,
 /// each defaulting to `defaults`.
 SearchOptions readSearchOptions(const YamlMap& m, const SearchOptions& defaults) {
@@ -259,7 +255,7 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
   // The search's swings at the search accuracy; the answer is scored at
   // the scenario's (below).
   SwingOptimizationSetup search_setup = setup;
-  if (o.search_accuracy > 0) search_setup.swing.accuracy = o.search_accuracy;
+  search_setup.swing.accuracy = o.searchAccuracyOr(setup.swing.accuracy);
   SwingCost cost(search_setup, o.threads);
   const ScheduleSpace& space = cost.space();
   DetailStore details(out_dir + "/evaluation_details.txt");
@@ -467,8 +463,9 @@ namespace {
 /// The integrator accuracy the answer was searched at: a continuation's
 /// last step's, else the run's (0 in the options: the scenario's).
 double searchAccuracy(const SwingOptimizationSetup& setup, const OptimizeOptions& o) {
-  const double a = o.continuation.empty() ? o.search_accuracy : o.continuation.back().search_accuracy;
-  return a > 0 ? a : setup.swing.accuracy;
+  const SearchOptions& searched =
+      o.continuation.empty() ? static_cast<const SearchOptions&>(o) : o.continuation.back();
+  return searched.searchAccuracyOr(setup.swing.accuracy);
 }
 
 }  // namespace
@@ -549,7 +546,7 @@ std::string optimizeResultsJson(const SwingOptimizationSetup& setup, const Optim
                        {"initial_step", c.initial_step},
                        {"explore_share", c.explore_share},
                        {"restarts", c.restarts},
-                       {"search_accuracy", c.search_accuracy > 0 ? c.search_accuracy : setup.swing.accuracy},
+                       {"search_accuracy", c.searchAccuracyOr(setup.swing.accuracy)},
                        {"evaluations", st.evaluations},
                        {"wall_time_s", st.wall_s},
                        {"cost", st.cost},

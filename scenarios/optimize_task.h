@@ -47,6 +47,10 @@ struct SearchOptions {
   /// bench swing`); the answer is scored again at the scenario's accuracy,
   /// so results.json always gives that swing.
   double search_accuracy = 0;
+  /// The accuracy the search's swings use, given the scenario's.
+  double searchAccuracyOr(double scenario_accuracy) const {
+    return search_accuracy > 0 ? search_accuracy : scenario_accuracy;
+  }
 };
 
 /// One step of a continuation (OptimizeOptions::continuation): a run of
