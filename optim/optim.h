@@ -141,6 +141,10 @@ struct MinimizeResult {
   double f_best = 0.0;
   int evaluations = 0;
   int generations = 0;
+  /// Of `evaluations`, those whose value was taken from the search's own
+  /// history instead of calling f (the pattern search's cache); they are
+  /// counted as evaluations, so the cache changes the cost, never the path.
+  int cached_evaluations = 0;
   std::string stop_reason;
   std::vector<Evaluation> history;  ///< every evaluation, in order
 };
@@ -170,14 +174,36 @@ struct PatternSearchOptions {
   int threads = 1;
   std::string checkpoint_path;     ///< as CmaesOptions: state per poll plus an evaluation journal
   bool resume = false;
+  /// A poll point already evaluated (exactly the same x) takes its value
+  /// from the history instead of calling f again (MATLAB patternsearch's
+  /// Cache option). f must be a function of x alone.
+  bool cache = true;
 };
 
 /// Generalised pattern search (compass search, Torczon 1997; Kolda, Lewis &
 /// Torczon 2003): polls the 2n points x ± Δ e_i (range-normalised, inside
 /// the box), all of them, in parallel; moves to the best improving point
 /// and expands Δ, or contracts Δ when none improves. A complete poll makes
-/// the path independent of the thread count.
+/// the path independent of the thread count. After a contraction and an
+/// expansion a poll revisits the point behind its new centre, and a
+/// variable on a bound repeats its cut step: the cache evaluates such a
+/// point once.
 MinimizeResult minimizePatternSearch(const WorkerObjective& f, const std::vector<double>& x0,
+                                     const Box& box, const PatternSearchOptions& options,
+                                     const ProgressCallback& progress = {});
+
+/// An objective that may stop early: called with `bound`, once it has
+/// proved f(x) > bound it may return any v with bound < v ≤ f(x) instead of
+/// f(x) (an expensive simulation that has gone infeasible need not run on).
+using BoundedObjective =
+    std::function<double(const std::vector<double>& x, int worker, double bound)>;
+
+/// The pattern search with an early-stopping objective: each poll point is
+/// bounded by the poll centre's value. A point that cannot beat the centre
+/// cannot move the search, so the path (every point, and every accepted
+/// value) is the one f's exact values would give; only the recorded values
+/// of the points stopped early differ.
+MinimizeResult minimizePatternSearch(const BoundedObjective& f, const std::vector<double>& x0,
                                      const Box& box, const PatternSearchOptions& options,
                                      const ProgressCallback& progress = {});
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <stdexcept>
 
 #include "optim/evaluation_batch.h"
@@ -26,7 +27,8 @@ nlohmann::json save(const SearchState& s) {
   nlohmann::json history = nlohmann::json::array();
   for (const auto& e : s.result.history) history.push_back({e.generation, e.index, e.f, e.x});
   return {{"format", "golfdrive-pattern-search-1"}, {"u", s.u}, {"f", s.f}, {"mesh", s.mesh},
-          {"poll", s.poll}, {"evaluations", s.result.evaluations}, {"history", history}};
+          {"poll", s.poll}, {"evaluations", s.result.evaluations},
+          {"cached_evaluations", s.result.cached_evaluations}, {"history", history}};
 }
 
 void load(const nlohmann::json& j, SearchState& s) {
@@ -37,6 +39,7 @@ void load(const nlohmann::json& j, SearchState& s) {
   s.mesh = j["mesh"];
   s.poll = j["poll"];
   s.result.evaluations = j["evaluations"];
+  s.result.cached_evaluations = j.value("cached_evaluations", 0);
   for (const auto& e : j["history"])
     s.result.history.push_back({e[0].get<int>(), e[1].get<int>(), e[3].get<std::vector<double>>(), e[2].get<double>()});
 }
@@ -44,6 +47,13 @@ void load(const nlohmann::json& j, SearchState& s) {
 }  // namespace
 
 MinimizeResult minimizePatternSearch(const WorkerObjective& f, const std::vector<double>& x0,
+                                     const Box& box, const PatternSearchOptions& opt,
+                                     const ProgressCallback& progress) {
+  const BoundedObjective exact = [&f](const std::vector<double>& x, int worker, double) { return f(x, worker); };
+  return minimizePatternSearch(exact, x0, box, opt, progress);
+}
+
+MinimizeResult minimizePatternSearch(const BoundedObjective& bounded_f, const std::vector<double>& x0,
                                      const Box& box, const PatternSearchOptions& opt,
                                      const ProgressCallback& progress) {
   const size_t n = x0.size();
@@ -60,12 +70,39 @@ MinimizeResult minimizePatternSearch(const WorkerObjective& f, const std::vector
     s.result.history.push_back({s.poll, index, x, value});
     ++s.result.evaluations;
   };
+  // Every value the search has, by its exact x (filled from the history,
+  // so a resumed search has the same cache). Only the points it lacks go
+  // to the batch, whose journal indexes them: a resumed poll rebuilds the
+  // same list, so the journal still matches.
+  std::map<std::vector<double>, double> cache;
+  // A poll point is bounded by the centre's value (fixed during the poll):
+  // a value above it only has to say so. The cache keeps such values; the
+  // centre's value only falls, so they stay above every later bound.
+  auto evaluatePoll = [&](const std::vector<std::vector<double>>& xs, SearchState& st) {
+    const double bound = st.f;
+    const WorkerObjective f = [&bounded_f, bound](const std::vector<double>& x, int worker) {
+      return bounded_f(x, worker, bound);
+    };
+    std::vector<std::vector<double>> fresh;
+    for (const auto& x : xs)
+      if (!opt.cache || (!cache.count(x) && std::find(fresh.begin(), fresh.end(), x) == fresh.end()))
+        fresh.push_back(x);
+    const auto fresh_values = detail::evaluateBatch(f, fresh, opt.threads, opt.checkpoint_path, opt.resume, st.poll);
+    if (!opt.cache) return fresh_values;
+    for (size_t k = 0; k < fresh.size(); ++k) cache.emplace(fresh[k], fresh_values[k]);
+    std::vector<double> values;
+    for (const auto& x : xs) values.push_back(cache.at(x));
+    st.result.cached_evaluations += int(xs.size() - fresh.size());
+    return values;
+  };
 
   SearchState s;
   if (opt.resume) {
     std::ifstream in(opt.checkpoint_path);
     if (!in) throw std::runtime_error("cannot resume: no checkpoint at " + opt.checkpoint_path);
     load(nlohmann::json::parse(in), s);
+    if (opt.cache)
+      for (const auto& e : s.result.history) cache.emplace(e.x, e.f);
   } else {
     detail::discardJournal(opt.checkpoint_path);
     s.mesh = opt.initial_mesh;
@@ -75,7 +112,11 @@ MinimizeResult minimizePatternSearch(const WorkerObjective& f, const std::vector
   }
   if (!std::isfinite(s.f)) {  // the start point (poll 0)
     const auto x = toX(s.u);
-    s.f = detail::evaluateBatch(f, {x}, 1, opt.checkpoint_path, opt.resume, s.poll)[0];
+    const WorkerObjective exact = [&bounded_f](const std::vector<double>& point, int worker) {
+      return bounded_f(point, worker, std::numeric_limits<double>::infinity());
+    };
+    s.f = detail::evaluateBatch(exact, {x}, 1, opt.checkpoint_path, opt.resume, s.poll)[0];
+    if (opt.cache) cache.emplace(x, s.f);
     record(s, 0, x, s.f);
     ++s.poll;
     if (!opt.checkpoint_path.empty()) detail::commitCheckpoint(opt.checkpoint_path, save(s).dump());
@@ -100,7 +141,7 @@ MinimizeResult minimizePatternSearch(const WorkerObjective& f, const std::vector
     }
     std::vector<std::vector<double>> xs;
     for (const auto& u : us) xs.push_back(toX(u));
-    const auto values = detail::evaluateBatch(f, xs, opt.threads, opt.checkpoint_path, opt.resume, s.poll);
+    const auto values = evaluatePoll(xs, s);
     size_t best = 0;
     for (size_t k = 0; k < values.size(); ++k) {
       record(s, int(k), xs[k], values[k]);

@@ -2,9 +2,11 @@
 // exact resumption.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 
 #include "optim/optim.h"
 
@@ -69,4 +71,67 @@ TEST(PatternSearch, ResumesExactly) {
   EXPECT_EQ(resumed.evaluations, reference.evaluations);
   EXPECT_EQ(resumed.x_best, reference.x_best);
   EXPECT_EQ(resumed.f_best, reference.f_best);
+}
+
+// The cache takes a revisited poll point's value from the history: the
+// path (every x and f, in order) is the uncached search's, and f is called
+// once per distinct point. On the bowl a contraction followed by an
+// expansion revisits points, so the cache must save some calls here.
+TEST(PatternSearch, CacheChangesTheCostNotThePath) {
+  std::atomic<int> calls{0};
+  const WorkerObjective counted = [&calls](const std::vector<double>& x, int w) {
+    ++calls;
+    return quadratic(x, w);
+  };
+  PatternSearchOptions o;
+  o.max_evaluations = 3000;
+  o.threads = 2;
+  o.cache = false;
+  const auto plain = minimizePatternSearch(counted, std::vector<double>(5, 0.9), cube(5, -1, 1), o);
+  const int plain_calls = calls.exchange(0);
+  o.cache = true;
+  const auto cached = minimizePatternSearch(counted, std::vector<double>(5, 0.9), cube(5, -1, 1), o);
+  EXPECT_EQ(plain_calls, plain.evaluations);
+  EXPECT_EQ(plain.cached_evaluations, 0);
+  ASSERT_EQ(cached.history.size(), plain.history.size());
+  for (size_t i = 0; i < plain.history.size(); ++i) {
+    EXPECT_EQ(cached.history[i].x, plain.history[i].x);
+    EXPECT_EQ(cached.history[i].f, plain.history[i].f);
+  }
+  EXPECT_EQ(cached.x_best, plain.x_best);
+  EXPECT_GT(cached.cached_evaluations, 0);
+  EXPECT_EQ(calls.load(), cached.evaluations - cached.cached_evaluations);
+  std::set<std::vector<double>> distinct;
+  for (const auto& e : cached.history) distinct.insert(e.x);
+  EXPECT_EQ(calls.load(), int(distinct.size()));
+}
+
+// An objective that stops early may return any value between the bound (the
+// poll centre's value) and its true value once it has proved the true value
+// is above the bound. Such a point cannot move the search: every point
+// visited, and the answer, are those of the exact objective.
+TEST(PatternSearch, EarlyStoppedPointsDoNotChangeThePath) {
+  std::atomic<int> stopped{0};
+  const BoundedObjective early = [&stopped](const std::vector<double>& x, int w, double bound) {
+    const double f = quadratic(x, w);
+    if (!(f > bound)) return f;
+    ++stopped;
+    return bound + 0.01 * (f - bound);  // the least it has to say: above the bound
+  };
+  PatternSearchOptions o;
+  o.max_evaluations = 2000;
+  o.threads = 2;
+  const auto exact = minimizePatternSearch(quadratic, std::vector<double>(5, 0.9), cube(5, -1, 1), o);
+  const auto bounded = minimizePatternSearch(early, std::vector<double>(5, 0.9), cube(5, -1, 1), o);
+  ASSERT_EQ(bounded.history.size(), exact.history.size());
+  int differing = 0;
+  for (size_t i = 0; i < exact.history.size(); ++i) {
+    EXPECT_EQ(bounded.history[i].x, exact.history[i].x);
+    EXPECT_LE(bounded.history[i].f, exact.history[i].f);
+    differing += bounded.history[i].f != exact.history[i].f;
+  }
+  EXPECT_EQ(bounded.x_best, exact.x_best);
+  EXPECT_EQ(bounded.f_best, exact.f_best);
+  EXPECT_GT(stopped.load(), 0);
+  EXPECT_GT(differing, 0);  // the recorded values of the stopped points are not f's
 }
