@@ -61,7 +61,7 @@ OptimizeOutcome runContinuation(const SwingOptimizationSetup& setup, const Optim
   std::vector<OptimizeOutcome::Step> steps;
   OptimizeOutcome last;
   std::string history;
-  int evaluations_before = 0, global_evaluations = 0, explore_evaluations = 0;
+  int evaluations_before = 0, global_evaluations = 0, explore_evaluations = 0, cached_evaluations = 0;
   for (int k = 0; k < n_steps; ++k) {
     const ContinuationStep& c = o.continuation[std::size_t(k)];
     const OptimizeOptions so = stepOptions(o, c, k + 1);
@@ -81,7 +81,8 @@ OptimizeOutcome runContinuation(const SwingOptimizationSetup& setup, const Optim
         progress(q);
       };
     const OptimizeOutcome r = runOptimization(step_setup, so, dir, resume, step_progress);
-    steps.push_back({step_setup.golfer.muscles.shoulder_total_torque_Nm, r.evaluations, r.wall_s, r.cost, r.best});
+    steps.push_back({step_setup.golfer.muscles.shoulder_total_torque_Nm, r.evaluations,
+                     r.cached_evaluations, r.wall_s, r.cost, r.best});
     appendStepHistory(dir + "/history.csv", k + 1, evaluations_before, history);
     if (k + 1 == n_steps) {
       last = r;
@@ -90,6 +91,7 @@ OptimizeOutcome runContinuation(const SwingOptimizationSetup& setup, const Optim
     evaluations_before += r.evaluations;
     global_evaluations += r.global_evaluations;
     explore_evaluations += r.explore_evaluations;
+    cached_evaluations += r.cached_evaluations;
     // The next step starts where this one ended (its tee height too, when
     // that is a variable).
     step_setup.start = r.schedule;
@@ -101,6 +103,7 @@ OptimizeOutcome runContinuation(const SwingOptimizationSetup& setup, const Optim
   out.evaluations = evaluations_before;
   out.global_evaluations = global_evaluations;
   out.explore_evaluations = explore_evaluations;
+  out.cached_evaluations = cached_evaluations;
   out.wall_s = elapsed();
 
   const std::string last_dir = out_dir + "/step_" + std::to_string(n_steps);

@@ -90,8 +90,8 @@ nlohmann::json stageJson(const optim::MinimizeResult& r) {
   nlohmann::json history = nlohmann::json::array();
   for (const auto& e : r.history) history.push_back({e.generation, e.index, e.f, e.x});
   return {{"format", "golfdrive-optimize-stage-1"}, {"x_best", r.x_best}, {"f_best", r.f_best},
-          {"evaluations", r.evaluations}, {"generations", r.generations},
-          {"stop_reason", r.stop_reason}, {"history", history}};
+          {"evaluations", r.evaluations}, {"cached_evaluations", r.cached_evaluations},
+          {"generations", r.generations}, {"stop_reason", r.stop_reason}, {"history", history}};
 }
 
 optim::MinimizeResult stageFromJson(const nlohmann::json& j) {
@@ -101,6 +101,7 @@ optim::MinimizeResult stageFromJson(const nlohmann::json& j) {
   r.x_best = j["x_best"].get<std::vector<double>>();
   r.f_best = j["f_best"];
   r.evaluations = j["evaluations"];
+  r.cached_evaluations = j.value("cached_evaluations", 0);
   r.generations = j["generations"];
   r.stop_reason = j["stop_reason"];
   for (const auto& e : j["history"])
@@ -267,6 +268,15 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
     details.add(x, detailOf(e));
     return e.cost;
   };
+  // The pattern search bounds each poll point by its centre's cost: a swing
+  // that goes past a range of motion (or into an intersection, or the
+  // ground) while the centre is below that level cannot move the search and
+  // is stopped there (SwingCost::evaluate, optim::BoundedObjective).
+  const optim::BoundedObjective f_bounded = [&](const std::vector<double>& x, int worker, double bound) {
+    const SwingEvaluation e = cost.evaluate(x, worker, bound);
+    details.add(x, detailOf(e));
+    return e.cost;
+  };
   int evaluations_before = 0;
   std::string stage_name;
   const auto report = [&](const optim::MinimizeResult& so_far) {
@@ -384,7 +394,7 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
       ps.checkpoint_path = checkpoint;
       ps.resume = resume && std::filesystem::exists(checkpoint);
       local = optim::minimizePatternSearch(
-          f, x_best, space.localBox(x_best, o.local_time_halfwidth_s, o.local_ratio_halfwidth), ps,
+          f_bounded, x_best, space.localBox(x_best, o.local_time_halfwidth_s, o.local_ratio_halfwidth), ps,
           report);
       writeFileAtomically(local_done, stageJson(local).dump() + "\n");
     }
@@ -410,6 +420,7 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
   }
   for (const auto& [name, r] : rounds)
     if (name.rfind("explore", 0) == 0) out.explore_evaluations += r.evaluations;
+  out.cached_evaluations = local.cached_evaluations;
   out.global_stop = rounds.size() > 1 ? rounds[rounds.size() - 2].second.stop_reason : "";
   out.local_stop = local.stop_reason;
   // Evaluations to convergence: the first at which the running best (of
@@ -493,6 +504,7 @@ std::string optimizeResultsJson(const SwingOptimizationSetup& setup, const Optim
   j["global_evaluations"] = out.global_evaluations;
   j["explore_share"] = o.explore_share;
   j["explore_evaluations"] = out.explore_evaluations;
+  j["cached_evaluations"] = out.cached_evaluations;
   j["restarts"] = o.restarts;
   j["explore_rounds"] = o.explore_rounds;
   j["evaluations_to_within_1yd"] = out.evaluations_to_within_1yd;
@@ -548,6 +560,7 @@ std::string optimizeResultsJson(const SwingOptimizationSetup& setup, const Optim
                        {"restarts", c.restarts},
                        {"search_accuracy", c.searchAccuracyOr(setup.swing.accuracy)},
                        {"evaluations", st.evaluations},
+                       {"cached_evaluations", st.cached_evaluations},
                        {"wall_time_s", st.wall_s},
                        {"cost", st.cost},
                        {"cost_level", costLevelName(st.best.level)},

@@ -114,6 +114,10 @@ struct OptimizeOutcome {
   int evaluations = 0;               ///< both stages
   int global_evaluations = 0;        ///< exploration and full-cost rounds
   int explore_evaluations = 0;
+  /// Of `evaluations`, the pattern search's revisits, whose cost came from
+  /// its cache instead of a swing (counted in `evaluations`: the path is
+  /// the same with or without the cache).
+  int cached_evaluations = 0;
   std::string global_stop, local_stop;
   double wall_s = 0;
   /// Evaluations until the best cost came within 1 yd of its final value.
@@ -121,7 +125,7 @@ struct OptimizeOutcome {
   /// A continuation's steps, in order (empty for one run).
   struct Step {
     double shoulder_total_torque_Nm = 0;  ///< as run (the golfer's own for the last)
-    int evaluations = 0;
+    int evaluations = 0, cached_evaluations = 0;
     double wall_s = 0, cost = 0;
     SwingEvaluation best;
   };

@@ -24,6 +24,18 @@ bool insideWindowXZ(const Vec3& p, const Vec3& p_address, double forward, double
          std::fabs(p.z - p_address.z) <= half_width;
 }
 
+// The least cost the violations seen so far guarantee the whole swing
+// (SwingCost::evaluate's `abandon_above`): the base of the worst level
+// they have reached, -inf while there is none.
+double costFloor(const golfer::FeasibilityReport& f, const SwingOptimizationSetup& setup) {
+  if (setup.enforce_range_of_motion &&
+      std::any_of(f.rom_excess.begin(), f.rom_excess.end(), [](double e) { return e > 0.0; }))
+    return kRomBase;
+  if (setup.enforce_segment_intersections && f.segment_intersections > 0) return kIntersectionBase;
+  if (f.ground_contact) return kGroundBase;
+  return -std::numeric_limits<double>::infinity();
+}
+
 }  // namespace
 
 const char* costLevelName(CostLevel level) {
@@ -158,7 +170,7 @@ SwingCost::SwingCost(const SwingOptimizationSetup& setup, int workers)
 
 SwingCost::~SwingCost() = default;
 
-SwingEvaluation SwingCost::evaluate(const std::vector<double>& x_in, int worker) {
+SwingEvaluation SwingCost::evaluate(const std::vector<double>& x_in, int worker, double abandon_above) {
   const auto wall0 = std::chrono::steady_clock::now();
   Worker& w = *m_workers.at(std::size_t(worker));
   SwingEvaluation r;
@@ -205,13 +217,19 @@ SwingEvaluation SwingCost::evaluate(const std::vector<double>& x_in, int worker)
     golfer::FeasibilityOptions checks;
     checks.check_follow_through = m_setup.check_follow_through;
     golfer::FeasibilityMonitor monitor(*w.system, window, w.downswing_start_s, checks);
+    const bool may_abandon = abandon_above < kRomBase;
     const golfer::SwingResult swing = golfer::simulateSwing(
-        *w.system, [&monitor](const golfer::GolferSystem& g, const SimTK::State& s) {
+        *w.system, [&](const golfer::GolferSystem& g, const SimTK::State& s) {
           monitor.observe(g, s);
+          const golfer::FeasibilityReport& so_far = monitor.report();
+          if (may_abandon && costFloor(so_far, m_setup) > abandon_above) {
+            r.abandoned = true;
+            return true;
+          }
           // Once the checks have ended the face is past the window, where
           // no impact point lies: the cost is settled, the rest of the
           // follow-through need not be integrated.
-          return monitor.report().checks_ended_s >= 0.0;
+          return so_far.checks_ended_s >= 0.0;
         });
     const golfer::FeasibilityReport& f = monitor.report();
     r.min_window_distance_m = f.min_window_distance_m;

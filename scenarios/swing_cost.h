@@ -31,6 +31,7 @@
 /// No level depends on YAML.
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -147,6 +148,10 @@ struct SwingEvaluation {
   double simulated_time_s = 0;
   double wall_s = 0;
   std::string failure;            ///< why a swing failed (level 5)
+  /// Stopped once it was certain to cost more than SwingCost::evaluate's
+  /// `abandon_above`: the figures are those of the swing so far, the cost
+  /// a lower bound of the whole swing's.
+  bool abandoned = false;
 };
 
 /// The cost over one worker pool: the club model and the address pose are
@@ -166,7 +171,16 @@ public:
 
   /// One swing at point x (repaired first) on worker `worker`. Deterministic:
   /// the same x gives the same result on any worker.
-  SwingEvaluation evaluate(const std::vector<double>& x, int worker);
+  ///
+  /// `abandon_above`: the swing is stopped at the first step at which a
+  /// violation it has shown already puts its cost above this value. A
+  /// violation never goes away and each level's base is above every cost of
+  /// the levels below, so a range of motion exceeded (when enforced) costs
+  /// at least kRomBase, a segment intersection kIntersectionBase, a ground
+  /// contact kGroundBase; the cost of the swing so far is then between
+  /// `abandon_above` and the whole swing's (optim::BoundedObjective).
+  SwingEvaluation evaluate(const std::vector<double>& x, int worker,
+                           double abandon_above = std::numeric_limits<double>::infinity());
 
   struct Worker;
 

@@ -134,6 +134,33 @@ TEST(SwingCost, StopsOnceTheCostIsSettledLosingNoImpactPoint) {
   EXPECT_EQ(stopped.offline_yd, whole.offline_yd);
 }
 
+// A swing abandoned above a bound (the pattern search's poll centre) stops
+// at its first range-of-motion excess: Table 4.4 passes the trail forearm's
+// range at about 1.0 s (bench optimize). Its cost is that of the swing so
+// far, so it lies between the bound and the whole swing's cost, at the same
+// level; a bound at or above kRomBase leaves the swing whole, and a
+// feasible swing is never abandoned.
+TEST(SwingCost, AbandonedSwingCostsBetweenTheBoundAndItsWholeCost) {
+  SwingCost& cost = sharedCost();
+  const std::vector<double> t44 = cost.space().toVector(golfer::ActivationSchedule{});
+  const SwingEvaluation whole = cost.evaluate(t44, 0);
+  const SwingEvaluation cut = cost.evaluate(t44, 1, -250.0);
+  ASSERT_EQ(whole.level, CostLevel::RangeOfMotion);
+  EXPECT_FALSE(whole.abandoned);
+  EXPECT_TRUE(cut.abandoned);
+  EXPECT_EQ(cut.level, CostLevel::RangeOfMotion);
+  EXPECT_GT(cut.cost, -250.0);
+  EXPECT_LE(cut.cost, whole.cost);
+  EXPECT_LE(cut.joints_beyond_rom, whole.joints_beyond_rom);
+  EXPECT_LT(cut.simulated_time_s, whole.simulated_time_s - 0.05);
+  const SwingEvaluation high_bound = cost.evaluate(t44, 1, kRomBase);
+  EXPECT_FALSE(high_bound.abandoned);
+  EXPECT_EQ(high_bound.cost, whole.cost);
+  const SwingEvaluation good = cost.evaluate(optimisedNominal(cost), 0, -1e9);
+  EXPECT_FALSE(good.abandoned);
+  EXPECT_EQ(good.level, CostLevel::Feasible);
+}
+
 // The search tests the ranges of motion rom_search_margin_rad inside the
 // golfer's, so that its optimum, pressed against a limit, stays inside it
 // when a drive samples the swing more finely: the optimised nominal passes
