@@ -6,11 +6,11 @@
 #
 # Schedule provenance: scenarios/schedules/optimised_nominal.yaml (its
 # header gives the search): golfdrive optimize scenarios/optimize_nominal.yaml,
-# from Table 4.4 under the thesis's full Sec. 3.5 cost, feasible, 106.9 mph
-# and 282.9 yd carry. The tee offsets put the ball where the optimiser
+# from Table 4.4 under the thesis's full Sec. 3.5 cost, feasible, 107.3 mph
+# and 283.3 yd carry. The tee offsets put the ball where the optimiser
 # imposed its centre-face impact (Sec. 3.5.3's ball window), as
 # `golfdrive window` reports:
-#   t = 1.1763 s, clubhead 106.9 mph: ball_x_offset_mm 172.7, ball_z_offset_mm -112.3
+#   t = 1.1734 s, clubhead 107.2 mph: ball_x_offset_mm 207.8, ball_z_offset_mm -106.3
 name: nominal_drive
 description: Default golfer, driver A1 at 46 in (rigid), 4 in tee; optimised schedule
 task: simulate
@@ -51,36 +51,36 @@ club:
     loft_deg: 10.5                 # Table 4.2
     mass_g: 204.35                 # chosen for swingweight D3
 schedule:
-  pelvis_bs_off_s: 0.837734
-  pelvis_ds_off_s: 1.058652
-  torso_bs_off_s: 0.847253
-  torso_ds_off_s: 1.289077
-  shoulder_bs_off_s: 0.863947
-  shoulder_ds_on_s: 0.932386
-  shoulder_ds_off_s: 1.310242
-  elbow_bs_on_s: 0.297171
-  elbow_bs_off_s: 0.742384
-  elbow_ds_on_s: 0.686123
-  elbow_ds_off_s: 1.029759
-  forearm_bs_on_s: 0.087769
-  forearm_bs_off_s: 0.637104
-  forearm_ds_on_s: 0.998764
-  forearm_ds_off_s: 1.233220
-  wrist_bs_on_s: 0.198850
-  wrist_bs_off_s: 0.228569
-  wrist_ds_on_s: 0.935873
-  wrist_ds_off_s: 0.950372
-  lead_ratio_bs: 0.911965
+  pelvis_bs_off_s: 0.830876
+  pelvis_ds_off_s: 1.051661
+  torso_bs_off_s: 0.840869
+  torso_ds_off_s: 1.317666
+  shoulder_bs_off_s: 0.861506
+  shoulder_ds_on_s: 0.928947
+  shoulder_ds_off_s: 1.317400
+  elbow_bs_on_s: 0.280136
+  elbow_bs_off_s: 0.813361
+  elbow_ds_on_s: 0.660123
+  elbow_ds_off_s: 1.032109
+  forearm_bs_on_s: 0.096072
+  forearm_bs_off_s: 0.641182
+  forearm_ds_on_s: 0.996941
+  forearm_ds_off_s: 1.230391
+  wrist_bs_on_s: 0.196893
+  wrist_bs_off_s: 0.225381
+  wrist_ds_on_s: 0.928048
+  wrist_ds_off_s: 0.946509
+  lead_ratio_bs: 0.953694
   lead_ratio_ds: 1.200000
-  trail_ratio_bs: 1.144306
+  trail_ratio_bs: 1.175000
   trail_ratio_ds: 1.200000
-  pelvis_mfg_on_s: 0.484316
-  pelvis_mfg_off_s: 0.971700
+  pelvis_mfg_on_s: 0.496489
+  pelvis_mfg_off_s: 0.983960
 schedule_provenance: golfdrive optimize, thesis Sec. 3.5 cost (scenarios/schedules/optimised_nominal.yaml)
 tee:
   length_in: 4
-  ball_x_offset_mm: 172.7
-  ball_z_offset_mm: -112.3
+  ball_x_offset_mm: 207.8
+  ball_z_offset_mm: -106.3
 impact:
   model: petersen_mcphee_adjusted
 swing:

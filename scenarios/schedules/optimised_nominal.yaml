@@ -9,43 +9,43 @@
 # "Continuation"; seed 3, 2 threads), each step started from the previous
 # step's best:
 #   1. T_s 115 N.m, 4,800 evaluations (exploration, two full-cost rounds,
-#      pattern search): 4,797, 339 s, still 1 joint past its range
-#   2. T_s 115, 2,880: 2,875, 186 s: feasible, 72.2 mph, 155.9 yd
-#   3. T_s 125, 1,920: 1,888, 110 s: 89.2 mph, 207.6 yd
-#   4. T_s 135, 1,920: 1,898, 125 s: 94.7 mph, 233.2 yd
-#   5. T_s 145, 1,920: 1,901, 109 s: 99.0 mph, 252.4 yd
-#   6. T_s 160 (Table 3.1), 5,760: 5,755, 321 s: 105.1 mph, 275.3 yd
-#   7. T_s 160, 4,800: 4,787, 284 s: 106.9 mph, 282.9 yd
-# 23,901 evaluations, 1,475 s (24.6 min) on two threads; within 1 yd of
-# the best after 22,789. Run again a session later: this file byte for
-# byte, in 1,286 s (21.4 min). Result under the full cost: feasible; centre-face
-# impact imposed in the ball window at 1.1763 s: clubhead 106.9 mph, attack
-# 15.2, path 4.6, face 3.5 deg; ball 158.2 mph (smash 1.48), launch 18.8 deg
-# up, backspin 1706 rpm, sidespin -297 rpm; carry 282.9 yd, offline 1.7 yd
-# right. (Thesis Table 5.5, A1: 108.2 mph, 13.4 / 6.8 / 3.1 deg, 159.3 mph,
+#      pattern search): 4,797, 280 s, still 1 joint past its range
+#   2. T_s 115, 2,880: 2,875, 128 s: feasible, 72.2 mph, 155.9 yd
+#   3. T_s 125, 1,920: 1,888, 72 s: 89.2 mph, 207.6 yd
+#   4. T_s 135, 1,920: 1,898, 72 s: 94.7 mph, 233.2 yd
+#   5. T_s 145, 1,920: 1,901, 78 s: 99.0 mph, 252.4 yd
+#   6. T_s 160 (Table 3.1), 3,840: 3,818, 170 s: 105.8 mph, 276.9 yd
+#   7. T_s 160, 3,200: 3,175, 136 s: 107.3 mph, 283.3 yd
+# 20,352 evaluations (881 of them from the pattern search's cache), 936 s
+# (15.6 min) on two threads; within 1 yd of the best after 19,878.
+# Result under the full cost: feasible; centre-face impact imposed in the
+# ball window at 1.1733 s: clubhead 107.3 mph, attack 14.5, path 1.6,
+# face 1.2 deg; ball 158.6 mph (smash 1.48), launch 18.5 deg up, backspin
+# 1840 rpm, sidespin -167 rpm; carry 283.3 yd, offline 2.9 yd left.
+# (Thesis Table 5.5, A1: 108.2 mph, 13.4 / 6.8 / 3.1 deg, 159.3 mph,
 # 19.7 deg, 2110 / -357 rpm, 281 yd, 0.5 yd left.)
-pelvis_bs_off_s: 0.837734
-pelvis_ds_off_s: 1.058652
-torso_bs_off_s: 0.847253
-torso_ds_off_s: 1.289077
-shoulder_bs_off_s: 0.863947
-shoulder_ds_on_s: 0.932386
-shoulder_ds_off_s: 1.310242
-elbow_bs_on_s: 0.297171
-elbow_bs_off_s: 0.742384
-elbow_ds_on_s: 0.686123
-elbow_ds_off_s: 1.029759
-forearm_bs_on_s: 0.087769
-forearm_bs_off_s: 0.637104
-forearm_ds_on_s: 0.998764
-forearm_ds_off_s: 1.233220
-wrist_bs_on_s: 0.198850
-wrist_bs_off_s: 0.228569
-wrist_ds_on_s: 0.935873
-wrist_ds_off_s: 0.950372
-lead_ratio_bs: 0.911965
+pelvis_bs_off_s: 0.830876
+pelvis_ds_off_s: 1.051661
+torso_bs_off_s: 0.840869
+torso_ds_off_s: 1.317666
+shoulder_bs_off_s: 0.861506
+shoulder_ds_on_s: 0.928947
+shoulder_ds_off_s: 1.317400
+elbow_bs_on_s: 0.280136
+elbow_bs_off_s: 0.813361
+elbow_ds_on_s: 0.660123
+elbow_ds_off_s: 1.032109
+forearm_bs_on_s: 0.096072
+forearm_bs_off_s: 0.641182
+forearm_ds_on_s: 0.996941
+forearm_ds_off_s: 1.230391
+wrist_bs_on_s: 0.196893
+wrist_bs_off_s: 0.225381
+wrist_ds_on_s: 0.928048
+wrist_ds_off_s: 0.946509
+lead_ratio_bs: 0.953694
 lead_ratio_ds: 1.200000
-trail_ratio_bs: 1.144306
+trail_ratio_bs: 1.175000
 trail_ratio_ds: 1.200000
-pelvis_mfg_on_s: 0.484316
-pelvis_mfg_off_s: 0.971700
+pelvis_mfg_on_s: 0.496489
+pelvis_mfg_off_s: 0.983960

@@ -69,7 +69,7 @@ TEST(SweepFile, NestedOverrideReplacesTheBaseValue) {
   // The rest of the base, FILE paths included (golfers/default.yaml, relative
   // to the base's folder), comes through unchanged.
   EXPECT_EQ(shortened.task, "optimize");
-  EXPECT_EQ(shortened.optimize.max_evaluations, 24000);
+  EXPECT_EQ(shortened.optimize.max_evaluations, 20480);  // the base file's
   EXPECT_EQ(shortened.optimize.continuation.size(), base.optimize.continuation.size());
   EXPECT_EQ(shortened.drive.golfer.body.mass_kg, base.drive.golfer.body.mass_kg);
 }
