@@ -1,10 +1,15 @@
 # Thesis Sec. 5.1.1, "A reduction in allowable driver length": driver A1
 # length-scaled to 44, 46 and 48 in, a 4 in tee (3.5 in above the ground),
 # the activation timings optimised for carry (Sec. 3.5.1 cost) at each
-# length. Here the club's length_in changes and everything else of
-# optimize_from_nominal.yaml stays: each variant is optimised by a search
-# around the nominal optimum (3,000 evaluations, about 3 min on two
-# threads; docs/sweep.md says why not from Table 4.4). The
+# length. Here the club's length_in changes and each variant is optimised
+# by optimize_from_nominal.yaml's search around the nominal optimum
+# (3,000 evaluations, about 3 min on two threads; docs/sweep.md says why
+# not from Table 4.4), wider than the base's (CMA-ES σ0 0.03 and 40 % of
+# the budget, against 0.01 and 10 %): on a 48 in club the nominal swing
+# is past the ranges of motion (110.5 mph, 62 yd right), and the base's
+# narrow search stayed at the first feasible swing it found (107.4 mph,
+# 281.7 yd, shorter than the 46 in's 284.5 yd; the wider search: 287 yd).
+# The
 # base's club has the default shaft profile (shaft/beam.h, 44 in raw); the
 # 48 in club installs 45.5 in of shaft, so all three take the same profile
 # on a 46 in raw shaft, cut to length at the tip (the rigid club's shaft
@@ -25,7 +30,7 @@ base: ../optimize_from_nominal.yaml
 thesis_source: thesis Tables 5.1-5.2
 variants:
   - name: 44in
-    set: {club.length_in: 44, club.shaft: {length_in: 46}}
+    set: {club.length_in: 44, club.shaft: {length_in: 46}, optimize.global_share: 0.4, optimize.initial_step: 0.03}
     thesis:  # Tables 5.1-5.2, 44 Inches
       clubhead_speed_mph: 105.1
       attack_angle_deg: 13.0
@@ -39,7 +44,7 @@ variants:
       carry_yd: 274
       offline_yd: 4.0
   - name: 46in
-    set: {club.length_in: 46, club.shaft: {length_in: 46}}
+    set: {club.length_in: 46, club.shaft: {length_in: 46}, optimize.global_share: 0.4, optimize.initial_step: 0.03}
     thesis:  # Tables 5.1-5.2, 46 Inches
       clubhead_speed_mph: 108.2
       attack_angle_deg: 13.4
@@ -53,7 +58,7 @@ variants:
       carry_yd: 281
       offline_yd: -0.5
   - name: 48in
-    set: {club.length_in: 48, club.shaft: {length_in: 46}}
+    set: {club.length_in: 48, club.shaft: {length_in: 46}, optimize.global_share: 0.4, optimize.initial_step: 0.03}
     thesis:  # Tables 5.1-5.2, 48 Inches
       clubhead_speed_mph: 110.3
       attack_angle_deg: 11.7
