@@ -83,10 +83,11 @@ MinimizeResult minimizePatternSearch(const BoundedObjective& bounded_f, const st
     const WorkerObjective f = [&bounded_f, bound](const std::vector<double>& x, int worker) {
       return bounded_f(x, worker, bound);
     };
+    // (The points of one poll differ from each other: each moves the centre
+    // along another axis, or the other way.)
     std::vector<std::vector<double>> fresh;
     for (const auto& x : xs)
-      if (!opt.cache || (!cache.count(x) && std::find(fresh.begin(), fresh.end(), x) == fresh.end()))
-        fresh.push_back(x);
+      if (!opt.cache || !cache.count(x)) fresh.push_back(x);
     const auto fresh_values = detail::evaluateBatch(f, fresh, opt.threads, opt.checkpoint_path, opt.resume, st.poll);
     if (!opt.cache) return fresh_values;
     for (size_t k = 0; k < fresh.size(); ++k) cache.emplace(fresh[k], fresh_values[k]);
@@ -112,11 +113,7 @@ MinimizeResult minimizePatternSearch(const BoundedObjective& bounded_f, const st
   }
   if (!std::isfinite(s.f)) {  // the start point (poll 0)
     const auto x = toX(s.u);
-    const WorkerObjective exact = [&bounded_f](const std::vector<double>& point, int worker) {
-      return bounded_f(point, worker, std::numeric_limits<double>::infinity());
-    };
-    s.f = detail::evaluateBatch(exact, {x}, 1, opt.checkpoint_path, opt.resume, s.poll)[0];
-    if (opt.cache) cache.emplace(x, s.f);
+    s.f = evaluatePoll({x}, s)[0];  // bounded by s.f = +inf: exact
     record(s, 0, x, s.f);
     ++s.poll;
     if (!opt.checkpoint_path.empty()) detail::commitCheckpoint(opt.checkpoint_path, save(s).dump());

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -263,11 +264,6 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
   if (resume) details.load();
   else details.discard();
 
-  const optim::WorkerObjective f = [&](const std::vector<double>& x, int worker) {
-    const SwingEvaluation e = cost.evaluate(x, worker);
-    details.add(x, detailOf(e));
-    return e.cost;
-  };
   // The pattern search bounds each poll point by its centre's cost: a swing
   // that goes past a range of motion (or into an intersection, or the
   // ground) while the centre is below that level cannot move the search and
@@ -276,6 +272,9 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
     const SwingEvaluation e = cost.evaluate(x, worker, bound);
     details.add(x, detailOf(e));
     return e.cost;
+  };
+  const optim::WorkerObjective f = [&](const std::vector<double>& x, int worker) {
+    return f_bounded(x, worker, std::numeric_limits<double>::infinity());
   };
   int evaluations_before = 0;
   std::string stage_name;
