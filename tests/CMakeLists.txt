@@ -18,7 +18,7 @@ foreach(dir ${test_dirs})
     continue()
   endif()
   add_executable(test_${name} ${sources})
-  target_link_libraries(test_${name} PRIVATE golfdrive_scenarios GTest::gtest_main GTest::gmock)
+  target_link_libraries(test_${name} PRIVATE golfdrive_tasks GTest::gtest_main GTest::gmock)
   target_compile_definitions(test_${name} PRIVATE
     GOLFDRIVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     GOLFDRIVE_BINARY="$<TARGET_FILE:golfdrive>")

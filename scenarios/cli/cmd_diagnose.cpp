@@ -7,8 +7,8 @@
 
 #include "optim/optim.h"
 #include "scenarios/cli/commands.h"
-#include "scenarios/diagnose.h"
-#include "scenarios/results_io.h"
+#include "scenarios/diagnose/diagnose.h"
+#include "scenarios/io/results_io.h"
 
 namespace golfdrive::cli {
 namespace {

@@ -6,9 +6,9 @@
 #include "core/input_error.h"
 #include "core/units.h"
 #include "scenarios/cli/commands.h"
-#include "scenarios/flight_config.h"
-#include "scenarios/flight_tasks.h"
-#include "scenarios/results_io.h"
+#include "scenarios/config/flight_config.h"
+#include "scenarios/tasks/flight_task.h"
+#include "scenarios/io/results_io.h"
 
 namespace golfdrive::cli {
 namespace {

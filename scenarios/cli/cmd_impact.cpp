@@ -6,8 +6,8 @@
 #include "core/units.h"
 #include "impact/impact.h"
 #include "scenarios/cli/commands.h"
-#include "scenarios/clubhead_config.h"
-#include "scenarios/impact_task.h"
+#include "scenarios/config/clubhead_config.h"
+#include "scenarios/tasks/impact_task.h"
 
 namespace golfdrive::cli {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "core/version.h"
 #include "scenarios/cli/commands.h"
-#include "scenarios/noise_task.h"
+#include "scenarios/tasks/noise_task.h"
 
 namespace golfdrive::cli {
 namespace {
@@ -29,9 +29,9 @@ void addNoiseCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--swings", o->swings, "noisy swings (default: the scenario's noise.swings)")
       ->check(CLI::Range(1, 10000));
   cmd->callback([o, &exit_code] {
-    const scenarios::NoiseScenario s = scenarios::loadNoiseFile(o->scenario);
-    std::cout << "golfdrive " << versionString() << "  noise " << s.drive.source_name << "\n";
-    if (!s.drive.description.empty()) std::cout << "         " << s.drive.description << "\n";
+    const scenarios::Scenario s = scenarios::loadNoiseFile(o->scenario);
+    std::cout << "golfdrive " << versionString() << "  noise " << s.source_name << "\n";
+    if (!s.description.empty()) std::cout << "         " << s.description << "\n";
     scenarios::NoiseRunOptions options;
     options.threads = o->threads;
     options.swings = o->swings;

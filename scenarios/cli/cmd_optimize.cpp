@@ -8,14 +8,14 @@
 #include <filesystem>
 
 #include "optim/optim.h"
-#include "scenarios/golfer_config.h"
+#include "scenarios/config/golfer_config.h"
 
 #include "core/input_error.h"
 #include "core/units.h"
 #include "scenarios/cli/commands.h"
-#include "scenarios/club_config.h"
-#include "scenarios/optimize_task.h"
-#include "scenarios/scenario.h"
+#include "scenarios/config/club_config.h"
+#include "scenarios/tasks/optimize_task.h"
+#include "scenarios/config/scenario.h"
 
 namespace golfdrive::cli {
 namespace {

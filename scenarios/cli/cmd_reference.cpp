@@ -9,9 +9,9 @@
 
 #include "core/input_error.h"
 #include "scenarios/cli/commands.h"
-#include "scenarios/reference.h"
-#include "scenarios/results_io.h"
-#include "scenarios/scenario.h"
+#include "scenarios/tasks/reference_task.h"
+#include "scenarios/io/results_io.h"
+#include "scenarios/config/scenario.h"
 
 namespace golfdrive::cli {
 namespace {

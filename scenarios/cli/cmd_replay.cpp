@@ -12,8 +12,8 @@
 
 #include "core/input_error.h"
 #include "scenarios/cli/commands.h"
-#include "scenarios/replay.h"
-#include "scenarios/replay_render.h"
+#include "scenarios/replay/capture.h"
+#include "scenarios/replay/render.h"
 
 namespace golfdrive::cli {
 namespace {

@@ -2,11 +2,11 @@
 #include <iostream>
 
 #include "scenarios/cli/commands.h"
-#include "scenarios/drive_report.h"
-#include "scenarios/flight_tasks.h"
-#include "scenarios/noise_task.h"
-#include "scenarios/scenario.h"
-#include "scenarios/sweep_task.h"
+#include "scenarios/tasks/simulate_task.h"
+#include "scenarios/tasks/flight_task.h"
+#include "scenarios/tasks/noise_task.h"
+#include "scenarios/config/scenario.h"
+#include "scenarios/tasks/sweep_task.h"
 #include "core/version.h"
 
 namespace golfdrive::cli {
@@ -45,7 +45,7 @@ void addRunCommand(CLI::App& app, int& exit_code) {
     } else if (s.task == "noise") {
       scenarios::NoiseRunOptions options;  // golfdrive noise adds --threads and --swings
       options.log = &std::cout;
-      scenarios::runNoiseStudy(*s.noise, *out_dir, options);
+      scenarios::runNoiseStudy(s, *out_dir, options);
     } else {
       scenarios::runFlightScenario(s, *out_dir);
     }

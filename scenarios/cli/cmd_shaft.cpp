@@ -18,10 +18,10 @@
 #include "core/input_error.h"
 #include "core/units.h"
 #include "core/version.h"
-#include "scenarios/results_io.h"
-#include "scenarios/shaft_tasks.h"
+#include "scenarios/io/results_io.h"
+#include "scenarios/tasks/shaft_task.h"
 #include "scenarios/cli/commands.h"
-#include "scenarios/club_config.h"
+#include "scenarios/config/club_config.h"
 #include "shaft/shaft.h"
 
 namespace golfdrive::cli {

@@ -5,7 +5,7 @@
 
 #include "core/version.h"
 #include "scenarios/cli/commands.h"
-#include "scenarios/sweep_task.h"
+#include "scenarios/tasks/sweep_task.h"
 
 namespace golfdrive::cli {
 namespace {

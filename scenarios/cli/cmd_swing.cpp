@@ -10,9 +10,9 @@
 #include "core/units.h"
 #include "core/version.h"
 #include "scenarios/cli/commands.h"
-#include "scenarios/drive_report.h"
-#include "scenarios/golfer_config.h"
-#include "scenarios/results_io.h"
+#include "scenarios/tasks/simulate_task.h"
+#include "scenarios/config/golfer_config.h"
+#include "scenarios/io/results_io.h"
 
 namespace golfdrive::cli {
 namespace {

@@ -8,8 +8,8 @@
 #include "core/input_error.h"
 #include "core/units.h"
 #include "scenarios/cli/commands.h"
-#include "scenarios/drive.h"
-#include "scenarios/scenario.h"
+#include "scenarios/drive/drive.h"
+#include "scenarios/config/scenario.h"
 
 namespace golfdrive::cli {
 namespace {

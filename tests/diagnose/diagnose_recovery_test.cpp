@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/input_error.h"
-#include "scenarios/diagnose.h"
+#include "scenarios/diagnose/diagnose.h"
 #include "shot_generator.h"
 
 namespace golfdrive {

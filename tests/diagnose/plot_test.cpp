@@ -9,7 +9,7 @@
 #include <filesystem>
 
 #include "core/input_error.h"
-#include "scenarios/plot.h"
+#include "scenarios/io/plot.h"
 
 namespace golfdrive {
 namespace {

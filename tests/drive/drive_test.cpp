@@ -10,9 +10,9 @@
 #include <cmath>
 
 #include "core/units.h"
-#include "scenarios/drive.h"
-#include "scenarios/drive_internal.h"
-#include "scenarios/scenario.h"
+#include "scenarios/drive/drive.h"
+#include "scenarios/drive/drive_internal.h"
+#include "scenarios/config/scenario.h"
 
 namespace golfdrive::scenarios {
 namespace {

@@ -5,7 +5,7 @@
 
 #include "../scenarios/cli_test_util.h"
 #include "core/input_error.h"
-#include "scenarios/golfer_config.h"
+#include "scenarios/config/golfer_config.h"
 
 namespace golfdrive::scenarios {
 namespace {

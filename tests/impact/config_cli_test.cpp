@@ -10,7 +10,7 @@
 #include "core/input_error.h"
 #include "core/units.h"
 #include "impact/impact.h"
-#include "scenarios/clubhead_config.h"
+#include "scenarios/config/clubhead_config.h"
 
 namespace golfdrive::impact {
 namespace {

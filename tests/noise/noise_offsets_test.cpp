@@ -11,9 +11,9 @@
 
 #include "core/input_error.h"
 #include "core/units.h"
-#include "scenarios/golfer_config.h"
-#include "scenarios/noise_task.h"
-#include "scenarios/yaml_reader.h"
+#include "scenarios/config/golfer_config.h"
+#include "scenarios/tasks/noise_task.h"
+#include "scenarios/config/yaml_reader.h"
 
 namespace golfdrive::scenarios {
 namespace {
@@ -162,21 +162,21 @@ TEST(StrikePatterns, AxisOfAHighToeToLowHeelScatter) {
 }
 
 TEST(NoiseScenarioFile, DefaultsAndKeys) {
-  const NoiseScenario d = parseNoiseScenario(noiseText("  {}\n"), "n.yaml", std::string(GOLFDRIVE_SOURCE_DIR) + "/scenarios");
+  const Scenario d = parseNoiseScenario(noiseText("  {}\n"), "n.yaml", std::string(GOLFDRIVE_SOURCE_DIR) + "/scenarios");
   EXPECT_EQ(d.noise.swings, 100);
   EXPECT_DOUBLE_EQ(d.noise.timing_halfwidth_s, 0.006);
   EXPECT_EQ(d.noise.seed, 1u);  // the top-level seed
-  EXPECT_EQ(d.drive.task, "noise");
-  const NoiseScenario s = parseNoiseScenario(
+  EXPECT_EQ(d.task, "noise");
+  const Scenario s = parseNoiseScenario(
       noiseText("  swings: 12\n  timing_halfwidth_ms: 2.5\n  seed: 99\n  threads: 2\n"), "n.yaml", "");
   EXPECT_EQ(s.noise.swings, 12);
   EXPECT_DOUBLE_EQ(s.noise.timing_halfwidth_s, 0.0025);
   EXPECT_EQ(s.noise.seed, 99u);
   EXPECT_EQ(s.noise.threads, 2);
-  EXPECT_EQ(s.drive.seed, 99);
+  EXPECT_EQ(s.seed, 99);
   // The drive's own sections: the nominal drive's tee offsets.
   const Scenario nominal = parseScenario(nominalText(), "nominal.yaml");
-  EXPECT_DOUBLE_EQ(s.drive.drive.tee.ball_x_offset_m, nominal.drive.tee.ball_x_offset_m);
+  EXPECT_DOUBLE_EQ(s.drive.tee.ball_x_offset_m, nominal.drive.tee.ball_x_offset_m);
 }
 
 TEST(NoiseScenarioFile, BadNoiseKeysNameTheFileLineAndKey) {
@@ -205,19 +205,19 @@ TEST(NoiseScenarioFile, BadNoiseKeysNameTheFileLineAndKey) {
 
 TEST(NoiseScenarioFile, TheThesisExperimentsReadTheirClubsScheduleAndTee) {
   const std::string dir = std::string(GOLFDRIVE_SOURCE_DIR) + "/scenarios/";
-  const NoiseScenario a1 = loadNoiseFile(dir + "experiments/timing_noise_A1.yaml");
-  const NoiseScenario a2 = loadNoiseFile(dir + "experiments/timing_noise_A2.yaml");
+  const Scenario a1 = loadNoiseFile(dir + "experiments/timing_noise_A1.yaml");
+  const Scenario a2 = loadNoiseFile(dir + "experiments/timing_noise_A2.yaml");
   // Each driver swings its own optimum (thesis Table 5.5).
-  EXPECT_EQ(timingsOf(a1.drive.drive.schedule), timingsOf(loadScheduleFile(dir + "schedules/optimised_A1.yaml")));
-  EXPECT_EQ(timingsOf(a2.drive.drive.schedule), timingsOf(loadScheduleFile(dir + "schedules/optimised_A2.yaml")));
-  EXPECT_NE(timingsOf(a1.drive.drive.schedule), timingsOf(a2.drive.drive.schedule));
-  for (const NoiseScenario* s : {&a1, &a2}) {
+  EXPECT_EQ(timingsOf(a1.drive.schedule), timingsOf(loadScheduleFile(dir + "schedules/optimised_A1.yaml")));
+  EXPECT_EQ(timingsOf(a2.drive.schedule), timingsOf(loadScheduleFile(dir + "schedules/optimised_A2.yaml")));
+  EXPECT_NE(timingsOf(a1.drive.schedule), timingsOf(a2.drive.schedule));
+  for (const Scenario* s : {&a1, &a2}) {
     EXPECT_EQ(s->noise.swings, 100);  // thesis Sec. 5.2
     EXPECT_DOUBLE_EQ(s->noise.timing_halfwidth_s, 0.006);
-    EXPECT_NEAR(s->drive.drive.tee.length_m, 0.1016, 1e-12);
+    EXPECT_NEAR(s->drive.tee.length_m, 0.1016, 1e-12);
   }
   // Table 4.2: A2 is A1 one inch shorter.
-  EXPECT_NEAR(a1.drive.drive.club.length_m - a2.drive.drive.club.length_m, 0.0254, 1e-9);
+  EXPECT_NEAR(a1.drive.club.length_m - a2.drive.club.length_m, 0.0254, 1e-9);
 }
 
 }  // namespace

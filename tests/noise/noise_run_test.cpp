@@ -13,9 +13,9 @@
 #include <sstream>
 
 #include "../common/command_log.h"
-#include "scenarios/drive.h"
-#include "scenarios/drive_report.h"
-#include "scenarios/noise_task.h"
+#include "scenarios/drive/drive.h"
+#include "scenarios/tasks/simulate_task.h"
+#include "scenarios/tasks/noise_task.h"
 
 namespace golfdrive::scenarios {
 namespace {
@@ -27,12 +27,12 @@ const std::string kNominal = std::string(GOLFDRIVE_SOURCE_DIR) + "/scenarios/nom
 // The nominal drive as a noise scenario (written by the suite's set-up).
 fs::path g_noise_file;
 
-NoiseScenario nominalNoise(int swings, double halfwidth_ms, int seed) {
-  NoiseScenario s = loadNoiseFile(g_noise_file.string());
+Scenario nominalNoise(int swings, double halfwidth_ms, int seed) {
+  Scenario s = loadNoiseFile(g_noise_file.string());
   s.noise.swings = swings;
   s.noise.timing_halfwidth_s = halfwidth_ms * 1e-3;
   s.noise.seed = static_cast<std::uint64_t>(seed);
-  s.drive.drive.outputs.plots = false;
+  s.drive.outputs.plots = false;
   return s;
 }
 
@@ -72,9 +72,9 @@ protected:
 // imposed impact, the drive's the first contact it localises to 1 µs.
 TEST(NoiseExperimentFiles, EachDriverStrikesItsFaceCentreUnperturbed) {
   for (const char* driver : {"A1", "A2"}) {
-    const NoiseScenario s = loadNoiseFile(std::string(GOLFDRIVE_SOURCE_DIR) +
+    const Scenario s = loadNoiseFile(std::string(GOLFDRIVE_SOURCE_DIR) +
                                           "/scenarios/experiments/timing_noise_" + driver + ".yaml");
-    DriveSetup setup = s.drive.drive;
+    DriveSetup setup = s.drive;
     setup.swing.sample_interval_s = -1.0;  // no time series
     const DriveResult r = simulateDrive(setup, prepareDrive(setup));
     ASSERT_TRUE(r.strike_on_face) << driver;
@@ -119,7 +119,7 @@ TEST_F(NoiseRun, SameSeedSameFileOnOneAndTwoThreadsOtherSeedDiffers) {
   NoiseRunOptions one, two;
   one.threads = 1, two.threads = 2;
   // 8 swings: about a third of the nominal's noisy swings reach the ball.
-  const NoiseScenario s = nominalNoise(8, 6.0, 11);
+  const Scenario s = nominalNoise(8, 6.0, 11);
   runNoiseStudy(s, (dir / "one").string(), one);
   const NoiseStudy b = runNoiseStudy(s, (dir / "two").string(), two);
   const std::string csv_one = test_support::slurpFile(dir / "one" / "noise.csv");

@@ -12,10 +12,10 @@
 #include <stdexcept>
 
 #include "core/input_error.h"
-#include "scenarios/club_config.h"
-#include "scenarios/golfer_config.h"
-#include "scenarios/optimize_task.h"
-#include "scenarios/scenario.h"
+#include "scenarios/config/club_config.h"
+#include "scenarios/config/golfer_config.h"
+#include "scenarios/tasks/optimize_task.h"
+#include "scenarios/config/scenario.h"
 
 namespace golfdrive::scenarios {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "scenarios/schedule_space.h"
+#include "scenarios/drive/schedule_space.h"
 
 namespace golfdrive::scenarios {
 namespace {

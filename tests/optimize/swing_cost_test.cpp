@@ -8,10 +8,10 @@
 
 #include "core/input_error.h"
 #include "core/units.h"
-#include "scenarios/club_config.h"
-#include "scenarios/golfer_config.h"
-#include "scenarios/scenario.h"
-#include "scenarios/swing_cost.h"
+#include "scenarios/config/club_config.h"
+#include "scenarios/config/golfer_config.h"
+#include "scenarios/config/scenario.h"
+#include "scenarios/drive/swing_cost.h"
 
 namespace golfdrive::scenarios {
 namespace {

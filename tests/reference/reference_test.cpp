@@ -6,8 +6,8 @@
 
 #include <fstream>
 
-#include "scenarios/reference.h"
-#include "scenarios/scenario.h"
+#include "scenarios/tasks/reference_task.h"
+#include "scenarios/config/scenario.h"
 
 namespace golfdrive::scenarios {
 namespace {

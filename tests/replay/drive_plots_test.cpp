@@ -8,7 +8,7 @@
 #include "core/input_error.h"
 #include "core/units.h"
 #include "golfer/golfer.h"
-#include "scenarios/drive_plots.h"
+#include "scenarios/io/drive_plots.h"
 #include "shaft/shaft.h"
 #include "tests/replay/png_read.h"
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "scenarios/png_image.h"
+#include "scenarios/io/png_image.h"
 
 namespace golfdrive::scenarios {
 

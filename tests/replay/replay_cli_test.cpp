@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "scenarios/replay.h"
+#include "scenarios/replay/replay.h"
 #include "tests/scenarios/cli_test_util.h"
 
 namespace golfdrive::scenarios {

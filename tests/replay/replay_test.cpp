@@ -15,9 +15,9 @@
 
 #include "core/input_error.h"
 #include "golfer/golfer.h"
-#include "scenarios/replay.h"
-#include "scenarios/replay_golfer.h"
-#include "scenarios/replay_render.h"
+#include "scenarios/replay/capture.h"
+#include "scenarios/replay/golfer_decorations.h"
+#include "scenarios/replay/render.h"
 #include "shaft/shaft.h"
 #include "tests/replay/png_read.h"
 

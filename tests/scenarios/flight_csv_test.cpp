@@ -7,7 +7,7 @@
 
 #include "cli_test_util.h"
 #include "core/input_error.h"
-#include "scenarios/shot_csv.h"
+#include "scenarios/io/shot_csv.h"
 
 using namespace golfdrive;
 using namespace golfdrive::scenarios;

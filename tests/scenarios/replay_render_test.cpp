@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "scenarios/replay_render.h"
+#include "scenarios/replay/render.h"
 
 using namespace golfdrive::scenarios;
 

@@ -5,7 +5,7 @@
 
 #include "core/input_error.h"
 #include "core/units.h"
-#include "scenarios/scenario.h"
+#include "scenarios/config/scenario.h"
 
 using namespace golfdrive;
 using namespace golfdrive::scenarios;

@@ -8,8 +8,8 @@
 
 #include "core/input_error.h"
 #include "core/units.h"
-#include "scenarios/club_config.h"
-#include "scenarios/yaml_reader.h"
+#include "scenarios/config/club_config.h"
+#include "scenarios/config/yaml_reader.h"
 #include "shaft/shaft.h"
 
 using golfdrive::InputError;

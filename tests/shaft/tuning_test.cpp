@@ -9,7 +9,7 @@
 
 #include <cmath>
 
-#include "scenarios/shaft_tasks.h"
+#include "scenarios/tasks/shaft_task.h"
 #include "shaft/shaft.h"
 
 using golfdrive::shaft::ClubDescription;

@@ -13,8 +13,8 @@
 
 #include "../common/command_log.h"
 
-#include "scenarios/club_config.h"
-#include "scenarios/shaft_tasks.h"
+#include "scenarios/config/club_config.h"
+#include "scenarios/tasks/shaft_task.h"
 
 namespace golfdrive {
 namespace {

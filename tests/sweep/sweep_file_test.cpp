@@ -8,7 +8,8 @@
 
 #include "core/input_error.h"
 #include "core/units.h"
-#include "scenarios/sweep_task.h"
+#include "scenarios/config/sweep_variant.h"
+#include "scenarios/tasks/sweep_task.h"
 
 namespace golfdrive::scenarios {
 namespace {

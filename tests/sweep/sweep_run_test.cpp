@@ -13,8 +13,8 @@
 #include "../common/command_log.h"
 #include "core/input_error.h"
 #include "core/units.h"
-#include "scenarios/drive_report.h"
-#include "scenarios/sweep_task.h"
+#include "scenarios/tasks/simulate_task.h"
+#include "scenarios/tasks/sweep_task.h"
 
 namespace golfdrive::scenarios {
 namespace {

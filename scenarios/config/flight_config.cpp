@@ -1,0 +1,111 @@
+#include "scenarios/config/flight_config.h"
+
+#include "core/input_error.h"
+#include "core/units.h"
+
+namespace golfdrive::scenarios {
+namespace {
+
+void readBall(const YamlMap& m, ballflight::BallProperties& ball) {
+  ball.mass_kg = units::gToKg(m.number("mass_g", {1.0, 200.0}, units::kgToG(ball.mass_kg)));
+  ball.diameter_m =
+      units::mmToM(m.number("diameter_mm", {10.0, 200.0}, units::mToMm(ball.diameter_m)));
+  if (m.has("inertia_gcm2")) {
+    // g·cm² -> kg·m²: 1e-3 kg · 1e-4 m².
+    ball.inertia_kgm2 = m.number("inertia_gcm2", {1.0, 1000.0}) * 1e-7;
+    const double r = ball.radius_m();
+    const double fraction = ball.inertia_kgm2 / (ball.mass_kg * r * r);
+    if (fraction < 0.05 || fraction > 0.7)
+      m.fail("inertia_gcm2", "implies I/(m r^2) = " + std::to_string(fraction) +
+                                 ", outside the physical [0.05, 0.7] for a ball");
+  }
+}
+
+void readWeather(const YamlMap& m, ballflight::FlightParams& p) {
+  const bool direct = m.has("air_density_kgm3");
+  const bool weather = m.has("temperature_c") || m.has("pressure_hpa") || m.has("altitude_m") ||
+                       m.has("relative_humidity_pct");
+  if (direct && weather)
+    m.fail("air_density_kgm3",
+           "give either air_density_kgm3 or temperature_c/pressure_hpa/altitude_m/"
+           "relative_humidity_pct, not both");
+  if (direct) p.air_density_kgm3 = m.number("air_density_kgm3", {0.0, 2.0});
+  if (weather) {
+    if (m.has("pressure_hpa") && m.has("altitude_m"))
+      m.fail("altitude_m", "give either pressure_hpa or altitude_m, not both");
+    ballflight::Weather w;
+    w.temperature_c = m.number("temperature_c", {-40.0, 50.0}, w.temperature_c);
+    w.pressure_hpa = m.number("pressure_hpa", {500.0, 1100.0}, 0.0);
+    w.altitude_m = m.number("altitude_m", {-400.0, 5000.0}, 0.0);
+    w.relative_humidity_pct = m.number("relative_humidity_pct", {0.0, 100.0}, 0.0);
+    p.air_density_kgm3 = ballflight::airDensity_kgm3(w);
+  }
+  p.wind.velocity_mps_InG = m.vector3("wind_mps", {-40.0, 40.0}, p.wind.velocity_mps_InG);
+  const std::string profile = m.choice("wind_profile", {"constant", "log_law"}, "constant");
+  p.wind.profile = profile == "log_law" ? ballflight::Wind::Profile::LogLaw
+                                        : ballflight::Wind::Profile::Constant;
+  p.wind.reference_height_m =
+      m.number("wind_reference_height_m", {0.5, 100.0}, p.wind.reference_height_m);
+  p.wind.roughness_length_m =
+      m.number("wind_roughness_length_m", {1e-4, 0.5}, p.wind.roughness_length_m);
+  if (p.wind.roughness_length_m * 2.0 > p.wind.reference_height_m)
+    m.fail("wind_roughness_length_m", "must be below half of wind_reference_height_m");
+}
+
+void readIntegration(const YamlMap& m, ballflight::FlightParams& p) {
+  const std::string model =
+      m.choice("aero_model", ballflight::aeroModelNames(), ballflight::kDefaultAeroModel);
+  p.aero = ballflight::aeroModel(model);
+  auto& it = p.integrator;
+  it.relative_tolerance = m.number("relative_tolerance", {1e-13, 1e-3}, it.relative_tolerance);
+  it.absolute_tolerance = m.number("absolute_tolerance", {1e-13, 1e-3}, it.absolute_tolerance);
+  it.max_flight_time_s = m.number("max_flight_time_s", {1.0, 600.0}, it.max_flight_time_s);
+  it.sample_interval_s = m.number("sample_interval_s", {1e-4, 1.0}, 0.01);
+}
+
+double checked(const char* column, double value, Range r) {
+  if (!(value >= r.min && value <= r.max))
+    throw InputError(std::string(column) + " = " + std::to_string(value) +
+                     " is out of range [" + std::to_string(r.min) + ", " +
+                     std::to_string(r.max) + "]");
+  return value;
+}
+
+}  // namespace
+
+ballflight::FlightParams readFlightParams(const YamlMap& root) {
+  ballflight::FlightParams p;
+  if (auto m = root.optionalMap("ball")) readBall(*m, p.ball);
+  if (auto m = root.optionalMap("weather")) readWeather(*m, p);
+  if (auto m = root.optionalMap("flight"))
+    readIntegration(*m, p);
+  else
+    p.integrator.sample_interval_s = 0.01;
+  return p;
+}
+
+LaunchConditions readLaunch(const YamlMap& m) {
+  const double speed = m.number("ball_speed_mph", launch_range::kBallSpeedMph);
+  const double angle = m.number("launch_angle_deg", launch_range::kLaunchAngleDeg);
+  const double direction = m.number("launch_direction_deg", launch_range::kLaunchDirectionDeg);
+  const double backspin = m.number("backspin_rpm", launch_range::kSpinRpm);
+  const double sidespin = m.number("sidespin_rpm", launch_range::kSpinRpm);
+  return launchFromGolfUnits(speed, angle, direction, backspin, sidespin);
+}
+
+LaunchConditions launchFromGolfUnits(double ball_speed_mph, double launch_angle_deg,
+                                     double launch_direction_deg, double backspin_rpm,
+                                     double sidespin_rpm) {
+  LaunchConditions l;
+  l.ball_speed_mps =
+      units::mphToMps(checked("ball_speed_mph", ball_speed_mph, launch_range::kBallSpeedMph));
+  l.launch_angle_rad =
+      units::degToRad(checked("launch_angle_deg", launch_angle_deg, launch_range::kLaunchAngleDeg));
+  l.launch_direction_rad = units::degToRad(
+      checked("launch_direction_deg", launch_direction_deg, launch_range::kLaunchDirectionDeg));
+  l.backspin_radps = units::rpmToRadps(checked("backspin_rpm", backspin_rpm, launch_range::kSpinRpm));
+  l.sidespin_radps = units::rpmToRadps(checked("sidespin_rpm", sidespin_rpm, launch_range::kSpinRpm));
+  return l;
+}
+
+}  // namespace golfdrive::scenarios

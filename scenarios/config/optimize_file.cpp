@@ -1,0 +1,70 @@
+// The `optimize:` section (optimize_file.h).
+#include "scenarios/config/optimize_file.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/units.h"
+
+namespace golfdrive::scenarios {
+namespace {
+
+/// The keys of SearchOptions in a run's section or a continuation step,
+/// each defaulting to `defaults`.
+SearchOptions readSearchOptions(const YamlMap& m, const SearchOptions& defaults) {
+  SearchOptions o = defaults;
+  o.global_share = m.number("global_share", {0.05, 1.0}, o.global_share);
+  o.explore_share = m.number("explore_share", {0.0, 0.9}, o.explore_share);
+  o.restarts = m.integer("restarts", {1, 100}, o.restarts);
+  o.initial_step = m.number("initial_step", {1e-4, 1.0}, o.initial_step);
+  o.search_accuracy = m.number("search_accuracy", {1e-10, 1e-2}, o.search_accuracy);
+  return o;
+}
+
+}  // namespace
+
+OptimizeOptions readOptimizeOptions(const YamlMap& m, ScheduleSpaceOptions& space) {
+  OptimizeOptions o;
+  o.algorithm = m.choice("algorithm", {"cmaes", "ga"}, o.algorithm);
+  o.local_stage = m.boolean("local_stage", o.local_stage);
+  o.max_evaluations = m.integer("max_evals", {20, 1e7}, o.max_evaluations);
+  static_cast<SearchOptions&>(o) = readSearchOptions(m, o);
+  o.explore_rounds = m.integer("explore_rounds", {1, 10}, o.explore_rounds);
+  o.seed = static_cast<unsigned long long>(m.integer("seed", {0, 2147483647}, int(o.seed)));
+  o.threads = m.integer("threads", {1, 256}, o.threads);
+  o.population = m.integer("population", {0, 100000}, o.population);
+  o.local_time_halfwidth_s =
+      1e-3 * m.number("local_time_halfwidth_ms", {1, 1000}, 1e3 * o.local_time_halfwidth_s);
+  o.local_ratio_halfwidth = m.number("local_ratio_halfwidth", {0.001, 1.0}, o.local_ratio_halfwidth);
+  // The tee height is the one extra variable of its own: the ball's X/Z
+  // position is where the window's best impact happens (Sec. 3.5.3, 5.3).
+  space.tee_height = m.boolean("optimize_tee_height", space.tee_height);
+  space.tee_height_min_m =
+      units::inToM(m.number("tee_height_min_in", {0.0, 4.0}, units::mToIn(space.tee_height_min_m)));
+  space.tee_height_max_m =
+      units::inToM(m.number("tee_height_max_in", {0.0, 4.0}, units::mToIn(space.tee_height_max_m)));
+  if (!(space.tee_height_min_m < space.tee_height_max_m))
+    m.fail("tee_height_max_in", "must be greater than tee_height_min_in");
+  if (m.has("continuation")) {
+    double shares = 0.0;
+    const std::vector<YamlMap> steps = m.maps("continuation", 2, 50);
+    for (const YamlMap& step : steps) {
+      ContinuationStep c;
+      static_cast<SearchOptions&>(c) = readSearchOptions(step, o);  // default: the section's
+      c.shoulder_total_torque_Nm = step.number("shoulder_total_Nm", {1.0, 1000.0}, 0.0);
+      c.share = step.number("share", {0.001, 1.0});
+      shares += c.share;
+      o.continuation.push_back(c);
+    }
+    if (steps.back().has("shoulder_total_Nm"))
+      steps.back().fail("shoulder_total_Nm",
+                        "the last step optimises the scenario's own golfer: leave this key out");
+    if (std::fabs(shares - 1.0) > 1e-6)
+      m.fail("continuation", "the steps' shares sum to " + std::to_string(shares) + "; they must sum to 1");
+  }
+  m.finish();
+  return o;
+}
+
+}  // namespace golfdrive::scenarios

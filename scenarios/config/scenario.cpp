@@ -1,0 +1,94 @@
+#include "scenarios/config/scenario.h"
+
+#include <filesystem>
+
+#include "core/input_error.h"
+#include "core/text_file.h"
+#include "core/version.h"
+#include "scenarios/config/drive_config.h"
+#include "scenarios/config/flight_config.h"
+#include "scenarios/config/yaml_reader.h"
+
+namespace golfdrive::scenarios {
+
+// Generated at build time from scenarios/nominal_drive.yaml (cmake/Embed.cmake).
+extern const char* const kEmbeddedNominalScenario;
+extern const char* const kEmbeddedNominalScenarioName;
+
+namespace {
+Scenario parse(const std::string& text, const std::string& source_name,
+               const std::string& base_dir) {
+  const YamlMap root = YamlMap::loadString(text, source_name);
+  Scenario s;
+  s.source_name = source_name;
+  s.sha256 = sha256Hex(text);
+  s.name = root.text("name", "");
+  s.description = root.text("description", "");
+  s.task = root.choice("task", {"flight", "simulate", "optimize", "sweep", "noise"}, "flight");
+  if (s.task == "sweep") {
+    // A sweep reads and checks its own keys, its base and its variants.
+    s.sweep = std::make_shared<const SweepScenario>(readSweepScenario(root, s.sha256, base_dir));
+    return s;
+  }
+  s.seed = root.integer("seed", {0, 2147483647.0}, 1);
+  s.flight = readFlightParams(root);
+  if (s.task == "flight") s.launch = readLaunch(root.map("launch"));
+  if (s.task == "simulate" || s.task == "optimize" || s.task == "noise")
+    s.drive = readDriveSetup(root, base_dir, s.flight);
+  if (s.task == "optimize") {
+    s.optimize = readOptimizeOptions(root.map("optimize"), s.optimize_space);
+    s.optimize.seed = static_cast<unsigned long long>(s.seed);
+  }
+  if (s.task == "noise") {
+    // noise.seed defaults to the top-level seed; results headers record
+    // the study's.
+    s.noise.seed = static_cast<std::uint64_t>(s.seed);
+    if (const auto n = root.optionalMap("noise")) s.noise = readNoiseOptions(*n, s.noise);
+    s.seed = static_cast<int>(s.noise.seed);
+  }
+  root.finish();
+  return s;
+}
+}  // namespace
+
+Scenario parseScenario(const std::string& text, const std::string& source_name) {
+  return parse(text, source_name, "");
+}
+
+Scenario parseScenario(const std::string& text, const std::string& source_name,
+                       const std::string& base_dir) {
+  return parse(text, source_name, base_dir);
+}
+
+Scenario loadScenarioFile(const std::string& path) {
+  return parse(readInputFile(path, path + ": cannot open scenario file"), path,
+               std::filesystem::path(path).parent_path().string());
+}
+
+SwingOptimizationSetup optimizationSetup(const Scenario& s) {
+  SwingOptimizationSetup setup = optimizationSetupFrom(s.drive);
+  if (s.task == "optimize") {
+    const double t_sim_s = setup.space.t_sim_s;  // the swing's duration (Table 3.4's t_sim)
+    setup.space = s.optimize_space;
+    setup.space.t_sim_s = t_sim_s;
+  }
+  return setup;
+}
+
+SweepScenario parseSweepScenario(const std::string& text, const std::string& source_name,
+                                 const std::string& base_dir) {
+  const Scenario s = parse(text, source_name, base_dir);
+  if (!s.sweep) throw InputError(source_name + ": key 'task': expected sweep, got '" + s.task + "'");
+  return *s.sweep;
+}
+
+SweepScenario loadSweepFile(const std::string& path) {
+  return parseSweepScenario(readInputFile(path, "sweep scenario: cannot open '" + path + "'"), path,
+                            std::filesystem::path(path).parent_path().string());
+}
+
+Scenario embeddedDefaultScenario() {
+  return parseScenario(kEmbeddedNominalScenario, kEmbeddedNominalScenarioName);
+}
+
+}  // namespace golfdrive::scenarios

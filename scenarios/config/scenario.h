@@ -1,0 +1,68 @@
+#pragma once
+/// @file
+/// Scenario files (scenarios/*.yaml): what to simulate and how. Read once,
+/// validated with line numbers, then immutable for the run.
+///
+///   name, description            free text
+///   task: flight | simulate | optimize | sweep | noise
+///   seed: 1                      recorded in results
+///   launch: {...}                task flight: the launch conditions
+///   golfer, club, schedule, tee, task simulate: the drive (drive_config.h)
+///   impact, swing, outputs
+///   optimize: {...}              task optimize: the drive's sections plus the
+///                                optimiser's (optimize_file.h)
+///   base, variants, ...          task sweep: see sweep_file.h
+///   noise: {...}                 task noise: the drive's sections plus the
+///                                timing noise's (noise_file.h)
+///   ball, weather, flight        see flight_config.h
+
+#include <memory>
+#include <string>
+
+#include "ballflight/ballflight.h"
+#include "core/launch.h"
+#include "scenarios/config/noise_file.h"
+#include "scenarios/config/optimize_file.h"
+#include "scenarios/config/sweep_file.h"
+#include "scenarios/drive/drive.h"
+#include "scenarios/drive/swing_cost.h"
+
+namespace golfdrive::scenarios {
+
+struct Scenario {
+  std::string source_name;   ///< file path, or "<embedded>/..." for the default
+  std::string sha256;        ///< of the file's bytes
+  std::string name;
+  std::string description;
+  std::string task;
+  int seed = 1;
+  LaunchConditions launch;          ///< task flight
+  ballflight::FlightParams flight;
+  DriveSetup drive;                 ///< tasks simulate, optimize and noise (flight params included)
+  OptimizeOptions optimize;         ///< task optimize
+  ScheduleSpaceOptions optimize_space;  ///< task optimize: the variables' extras
+  NoiseOptions noise;               ///< task noise; its seed is `seed`
+  std::shared_ptr<const SweepScenario> sweep;  ///< task sweep
+};
+
+Scenario loadScenarioFile(const std::string& path);
+
+/// The optimisation problem of a simulate or optimize scenario: its drive,
+/// and for task optimize the extra variables of its optimize: section.
+SwingOptimizationSetup optimizationSetup(const Scenario& s);
+Scenario parseScenario(const std::string& text, const std::string& source_name);
+/// Scenario text whose FILE paths are relative to `base_dir` (a sweep's
+/// variant: the base's text with its overrides, in the base's folder).
+Scenario parseScenario(const std::string& text, const std::string& source_name,
+                       const std::string& base_dir);
+
+/// A task sweep scenario's sweep; InputError for another task.
+SweepScenario parseSweepScenario(const std::string& text, const std::string& source_name,
+                                 const std::string& base_dir);
+SweepScenario loadSweepFile(const std::string& path);
+
+/// The default scenario compiled into the program (the README's first
+/// command runs it): scenarios/nominal_drive.yaml.
+Scenario embeddedDefaultScenario();
+
+}  // namespace golfdrive::scenarios

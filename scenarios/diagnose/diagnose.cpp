@@ -1,0 +1,220 @@
+// The diagnose task: baseline residuals and their structure, the catalog
+// scored by cross-validation, the verdict, the extended model and what it
+// leaves unexplained (docs/diagnose.md gives the reasoning behind each test).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "core/input_error.h"
+#include "core/version.h"
+#include "optim/optim.h"
+#include "scenarios/diagnose/diagnose_internal.h"
+
+namespace golfdrive::scenarios {
+namespace {
+
+using namespace diagnosis;
+
+void checkOptions(const DiagnoseOptions& o) {
+  if (o.folds < 2 || o.folds > 20) throw InputError("--folds: expected 2..20, got " + std::to_string(o.folds));
+  if (o.threads < 1 || o.threads > 256)
+    throw InputError("--threads: expected 1..256, got " + std::to_string(o.threads));
+  if (!(o.family_alpha > 0.0 && o.family_alpha < 0.5))
+    throw InputError("--alpha: expected a level in (0, 0.5), got " + std::to_string(o.family_alpha));
+  ballflight::validate(o.flight);
+  impact::validateClubhead(o.head);
+  impact::validateBall(o.ball);
+  impact::impactModel(o.impact_model);   // throws naming the known models
+}
+
+// Held-out residual variance against the noise variance estimated from the
+// same residuals by the nearest-neighbour difference estimator: a ratio
+// well above 1 is systematic error the model does not reproduce. The z
+// uses var(mean r²) = var(r²)/n and, for the difference estimator,
+// var(σ̂²) ≈ 4σ⁴/n (each half squared difference is σ²χ²₁, variance 2σ⁴,
+// doubled because a shot can be the neighbour of several others).
+struct LackOfFit {
+  double ratio = 1.0, z = 0.0;
+};
+LackOfFit lackOfFit(const std::vector<std::array<double, kOutputCount>>& residual, int o, double noise_sd) {
+  double s2 = 0.0, s4 = 0.0;
+  int n = 0;
+  for (const auto& r : residual)
+    if (std::isfinite(r[o])) s2 += r[o] * r[o], s4 += std::pow(r[o], 4), ++n;
+  if (n < 3) return {};
+  const double mean_sq = s2 / n, var_sq = std::max(0.0, s4 / n - mean_sq * mean_sq);
+  const double noise_var = noise_sd * noise_sd;
+  LackOfFit l;
+  l.ratio = mean_sq / noise_var;
+  const double rel_sd = std::sqrt(var_sq / (n * mean_sq * mean_sq) + 4.0 / n);
+  l.z = (l.ratio - 1.0) / (l.ratio * rel_sd);
+  return l;
+}
+
+std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c);
+  return buf;
+}
+
+std::vector<std::string> describeUnexplained(const ShotData& d, const CandidateScore& model,
+                                             const std::vector<FeatureStructure>& structure, double z_crit) {
+  std::vector<std::string> out;
+  const auto own_noise = estimateNoise(d, model.residual);
+  for (int o = 0; o < kOutputCount; ++o) {
+    if (!d.present[o]) continue;
+    const LackOfFit l = lackOfFit(model.residual, o, own_noise[o]);
+    if (l.z > z_crit)
+      out.push_back(d.output_names[o] +
+                    format(": held-out residual variance is %.2f x the noise variance of near-identical "
+                           "shots (z = %.1f): systematic error remains",
+                           l.ratio, l.z));
+  }
+  for (const auto& s : structure) {
+    if (!s.significant) continue;
+    if (s.categorical)
+      out.push_back(s.output + " differs between " + s.feature + " groups" + format(" (z = %.1f)", s.z));
+    else
+      out.push_back(s.output + " residual correlates with " + s.feature +
+                    format(" (r = %.2f, z = %.1f)", s.correlation, s.z));
+  }
+  return out;
+}
+
+// The output whose normalised squared error the extension reduced most
+// (the first measured one when nothing changed), and the numeric feature its baseline
+// residual correlates with most strongly.
+void choosePlot(DiagnoseReport& r, const ShotData& d) {
+  double best_gain = 0.0;
+  r.plot_output = 0;
+  while (r.plot_output + 1 < kOutputCount && !d.present[r.plot_output]) ++r.plot_output;
+  for (int o = 0; o < kOutputCount; ++o) {
+    if (!d.present[o]) continue;
+    const double noise_var = r.noise_sd[o] * r.noise_sd[o];
+    const double gain = (std::pow(r.baseline.holdout[o].rmse, 2) - std::pow(r.extended.holdout[o].rmse, 2)) / noise_var;
+    if (gain > best_gain) best_gain = gain, r.plot_output = o;
+  }
+  double best_z = -1.0;
+  for (const auto& s : r.baseline_structure)
+    if (!s.categorical && s.output == r.output_names[static_cast<size_t>(r.plot_output)] && s.z > best_z) {
+      best_z = s.z;
+      r.plot_feature = s.feature;
+    }
+  for (const auto& f : d.numeric)
+    if (f.name == r.plot_feature) r.plot_feature_values = f.values;
+}
+
+// Every delivery must be one the current head can play (a strike on its
+// face): checked up front so the message names the row, not a fit step.
+void checkDeliveries(const ShotData& d, const DiagnoseOptions& o, const std::string& source) {
+  if (d.kind != DataKind::Impact) return;
+  const impact::ImpactModel model = impact::impactModel(o.impact_model);
+  for (std::size_t i = 0; i < d.deliveries.size(); ++i) {
+    try {
+      impact::impactFromDelivery(d.deliveries[i], o.head, o.ball, model);
+    } catch (const InputError& e) {
+      throw InputError(source + ":" + std::to_string(d.lines[i]) + ": " + e.what());
+    }
+  }
+}
+
+// Cross-validates `count` extensions, one per worker thread at a time
+// (each fit runs single-threaded): coarse tasks scale better than splitting
+// every model evaluation, and each result depends only on its index.
+std::vector<CandidateScore> scoreInParallel(const ShotData& d, const std::vector<int>& fold,
+                                            const std::array<double, kOutputCount>& noise_sd,
+                                            const DiagnoseOptions& options,
+                                            const std::function<Extension(std::size_t)>& extension,
+                                            std::size_t count) {
+  std::vector<CandidateScore> out(count);
+  DiagnoseOptions serial = options;
+  serial.threads = 1;
+  optim::parallelFor(count, options.threads, [&](std::size_t k) {
+    out[k] = crossValidate(d, extension(k), fold, options.folds, noise_sd, serial);
+  });
+  return out;
+}
+
+}  // namespace
+
+DiagnoseReport diagnose(const CsvTable& table, const DiagnoseOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  checkOptions(options);
+  const ShotData d = loadShotData(table);
+  checkDeliveries(d, options, table.source);
+  DiagnoseReport r;
+  r.source = table.source;
+  r.source_sha256 = sha256Hex(table.text);
+  r.kind = d.kind;
+  r.output_names = d.output_names;
+  r.shot_count = d.measured.size();
+  r.options = options;
+  const std::vector<int> fold = optim::kFoldAssignment(d.measured.size(), options.folds, options.seed);
+
+  // Baseline: its residuals give the noise scale that normalises every loss.
+  const Extension none;
+  std::array<double, kOutputCount> unit;
+  unit.fill(1.0);
+  r.baseline = crossValidate(d, none, fold, options.folds, unit, options);
+  r.noise_sd = estimateNoise(d, r.baseline.residual);
+  scoreLoss(r.baseline, r.noise_sd, true);
+  r.baseline_structure = residualStructure(d, r.baseline.residual, options.family_alpha);
+
+  // First round: every candidate alone against the baseline. One-sided
+  // paired z of per-shot held-out losses, Bonferroni over the catalog.
+  const std::vector<const Candidate*> catalog = candidatesFor(d.kind);
+  r.critical_z = optim::bonferroniCriticalZ(options.family_alpha, static_cast<int>(catalog.size()));
+  r.candidates = scoreInParallel(d, fold, r.noise_sd, options, [&](std::size_t k) {
+    return Extension{{catalog[k]}};
+  }, catalog.size());
+  for (auto& s : r.candidates) {
+    s.z_vs_reference = optim::pairedZ(r.baseline.shot_loss, s.shot_loss);
+    s.significant = s.z_vs_reference > r.critical_z;
+  }
+  const CandidateScore* best = nullptr;
+  for (const auto& s : r.candidates)
+    if (s.significant && (!best || s.holdout_loss < best->holdout_loss)) best = &s;
+  r.extended = r.baseline;
+  if (best) {
+    r.cause = best->name;
+    const CandidateScore* runner = nullptr;
+    for (const auto& s : r.candidates)
+      if (&s != best && (!runner || s.holdout_loss < runner->holdout_loss)) runner = &s;
+    if (runner) {
+      r.runner_up = runner->name;
+      r.z_vs_runner_up = optim::pairedZ(runner->shot_loss, best->shot_loss);
+      r.distinct_from_runner_up = r.z_vs_runner_up > r.critical_z;
+    }
+    // Second round: does a second effect on top of the cause help beyond
+    // chance? Same test, Bonferroni over the remaining candidates.
+    r.second_critical_z = optim::bonferroniCriticalZ(options.family_alpha, std::max<int>(1, int(catalog.size()) - 1));
+    const Candidate& primary = candidateNamed(best->name);
+    const CandidateScore* added = nullptr;
+    std::vector<const Candidate*> others;
+    for (const Candidate* c : catalog)
+      if (c->name != primary.name) others.push_back(c);
+    r.second_round = scoreInParallel(d, fold, r.noise_sd, options, [&](std::size_t k) {
+      return Extension{{&primary, others[k]}};
+    }, others.size());
+    for (auto& s : r.second_round) {
+      s.z_vs_reference = optim::pairedZ(best->shot_loss, s.shot_loss);
+      s.significant = s.z_vs_reference > r.second_critical_z;
+    }
+    for (const auto& s : r.second_round)
+      if (s.significant && (!added || s.holdout_loss < added->holdout_loss)) added = &s;
+    if (added) {
+      r.additional_causes.push_back(added->parts.back());
+      r.extended = *added;
+    } else {
+      r.extended = *best;
+    }
+  }
+  r.extended_structure = residualStructure(d, r.extended.residual, options.family_alpha);
+  r.unexplained = describeUnexplained(d, r.extended, r.extended_structure, r.critical_z);
+  choosePlot(r, d);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace golfdrive::scenarios

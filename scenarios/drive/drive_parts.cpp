@@ -1,0 +1,130 @@
+// Parts of the drive that are plain mechanics: the ball window, the impact
+// impulse on the club, the shaft-deflection sampler (drive_internal.h).
+#include <Simbody.h>
+
+#include <algorithm>
+
+#include "core/units.h"
+#include "scenarios/drive/drive_internal.h"
+
+namespace golfdrive::scenarios {
+
+golfer::BallWindow ballWindow(const DriveSetup& setup, const DriveRig& rig) {
+  golfer::BallWindow w;
+  w.p_GFaceAtAddress_m = rig.pose.face_centre_m;
+  w.ball_centre_height_m = rig.p_GBallCentre_m.y;
+  (void)setup;
+  return w;
+}
+
+void applyImpulseToHead(const golfer::GolferSystem& g, SimTK::State& s,
+                        const impact::ImpactResult& impact) {
+  const SimTK::SimbodyMatterSubsystem& matter = g.system().getMatterSubsystem();
+  const SimTK::MobilizedBody& head = g.club().head;
+  g.system().realize(s, SimTK::Stage::Velocity);
+  // The head receives −J at the contact point (impact.h), as a spatial
+  // impulse about the head body's origin, in Ground.
+  const SimTK::Vec3 J_on_head = -shaft::toSimTK(impact.impulse_on_ball_InG);
+  const SimTK::Vec3 r = shaft::toSimTK(impact.p_GContact) - head.getBodyOriginLocation(s);
+  SimTK::Vector_<SimTK::SpatialVec> body_impulses(matter.getNumBodies(),
+                                                  SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+  body_impulses[head.getMobilizedBodyIndex()] = SimTK::SpatialVec(r % J_on_head, J_on_head);
+  SimTK::Vector f, du0;
+  matter.multiplyBySystemJacobianTranspose(s, body_impulses, f);
+  matter.multiplyByMInv(s, f, du0);
+  // Constraint impulses keep the loop closed: G (du0 − M⁻¹Gᵀλ) = 0.
+  SimTK::Matrix G;
+  matter.calcG(s, G);
+  const int m = G.nrow(), n = G.ncol();
+  SimTK::Matrix MinvGt(n, m);
+  for (int k = 0; k < m; ++k) {
+    SimTK::Vector col = ~G[k];
+    SimTK::Vector out;
+    matter.multiplyByMInv(s, col, out);
+    MinvGt(k) = out;
+  }
+  SimTK::Vector du = du0;
+  if (m > 0) {
+    const SimTK::Matrix A = G * MinvGt;
+    const SimTK::Vector b = G * du0;
+    SimTK::Vector lambda;
+    SimTK::FactorQTZ(A).solve(b, lambda);  // rank-revealing: tolerates redundant rows
+    du -= MinvGt * lambda;
+  }
+  s.updU() += du;
+  g.system().realize(s, SimTK::Stage::Velocity);
+}
+
+ShaftSampler::ShaftSampler(const golfer::GolferSystem& g, const impact::Clubhead& head)
+    : m_golfer(g), m_geometry(g.clubModel().geometry()), m_p_HTip(shaft::toSimTK(head.p_HShaftTip_InH)) {}
+
+void ShaftSampler::observeStep(const SimTK::State& s) {
+  const shaft::ShaftRange r = shaft::shaftRange(m_golfer.club(), s);
+  m_worst.tip_deflection_m = std::max(m_worst.tip_deflection_m, r.tip_deflection_m);
+  m_worst.bending_slope_rad = std::max(m_worst.bending_slope_rad, r.bending_slope_rad);
+  m_worst.within_valid_range = m_worst.within_valid_range && r.within_valid_range;
+}
+
+void ShaftSampler::sample(const SimTK::State& s) {
+  m_samples.push_back(shaft::shaftDeflection(m_golfer.club(), m_geometry, m_p_HTip, s));
+  const bool in_range = shaft::shaftRange(m_golfer.club(), s).within_valid_range;
+  m_in_range.push_back(in_range);
+  m_worst.within_valid_range = m_worst.within_valid_range && in_range;
+}
+
+void ShaftSampler::appendColumns(golfer::SwingResult& swing) const {
+  if (swing.columns.empty()) return;  // the swing kept no samples
+  if (swing.rows.size() != m_samples.size())
+    throw std::logic_error("shaft samples and swing rows are out of step");
+  swing.columns.insert(swing.columns.end(), {"shaft_lead_mm", "shaft_toe_down_mm", "shaft_twist_deg",
+                                             "shaft_within_valid_range"});
+  for (size_t i = 0; i < m_samples.size(); ++i) {
+    const shaft::ShaftDeflection& d = m_samples[i];
+    swing.rows[i].insert(swing.rows[i].end(), {units::mToMm(d.lead_m), units::mToMm(d.toe_down_m),
+                                               units::radToDeg(d.twist_rad),
+                                               m_in_range[i] ? 1.0 : 0.0});
+  }
+}
+
+}  // namespace golfdrive::scenarios
+
+namespace golfdrive::scenarios {
+
+std::vector<WindowPoint> findWindowPoints(const DriveSetup& setup, const DriveRig& rig) {
+  const golfer::BallWindow window = ballWindow(setup, rig);
+  const impact::Clubhead head = setup.club.head;
+  const double r = setup.flight.ball.radius_m();
+  std::vector<WindowPoint> points;
+  golfer::SwingEvent crossing;
+  crossing.name = "ball window plane";
+  crossing.direction = golfer::SwingEvent::Direction::Both;
+  crossing.earliest_s = downswingStart_s(setup.schedule);
+  // The optimiser's window event (swing_cost.cpp): the ball centre one
+  // radius along the face normal from the face centre reaches its teed
+  // height, so the offsets below tee the ball where the cost imposed its
+  // centre-face impact (the face centre itself is then r sin(loft) lower).
+  crossing.witness = [&](const golfer::GolferSystem& g, const SimTK::State& s) {
+    return ballCentreAtFaceCentre(g, s, head, r).y - window.ball_centre_height_m;
+  };
+  crossing.on_event = [&](const golfer::GolferSystem& g, SimTK::State& s) {
+    const Vec3 p = g.faceCentre(s);
+    if (!window.contains_xz(p)) return false;
+    WindowPoint w;
+    w.time_s = s.getTime();
+    w.p_GFaceCentre_m = p;
+    w.v_GFaceCentre_mps = g.faceVelocity(s);
+    w.n_face_InG = impact::faceCentreNormal(head, g.headRotation(s));
+    const Vec3 ball = p + w.n_face_InG * r;
+    w.ball_x_offset_m = ball.x - rig.p_GBallCentre_m.x + setup.tee.ball_x_offset_m;
+    w.ball_z_offset_m = ball.z - rig.p_GBallCentre_m.z + setup.tee.ball_z_offset_m;
+    w.ball_height_error_m = ball.y - window.ball_centre_height_m;
+    points.push_back(w);
+    return false;
+  };
+  golfer::SwingSettings quiet = setup.swing;
+  quiet.sample_interval_s = -1;
+  golfer::simulateSwing(setup.golfer, *rig.club, rig.pose, setup.schedule, quiet, {}, {crossing});
+  return points;
+}
+
+}  // namespace golfdrive::scenarios

@@ -1,0 +1,281 @@
+// One optimisation evaluation (swing_cost.h): a swing with the ball-window
+// event, imposed centre-face impacts, ball flights and the if/else cost of
+// thesis Sec. 3.5.3.
+#include "scenarios/drive/swing_cost.h"
+
+#include <Simbody.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "core/input_error.h"
+#include "core/units.h"
+#include "scenarios/drive/drive.h"
+#include "scenarios/drive/drive_internal.h"
+
+namespace golfdrive::scenarios {
+
+namespace {
+
+bool insideWindowXZ(const Vec3& p, const Vec3& p_address, double forward, double half_width) {
+  return p.x >= p_address.x && p.x <= p_address.x + forward &&
+         std::fabs(p.z - p_address.z) <= half_width;
+}
+
+// The least cost the violations seen so far guarantee the whole swing
+// (SwingCost::evaluate's `abandon_above`): the base of the worst level
+// they have reached, -inf while there is none.
+double costFloor(const golfer::FeasibilityReport& f, const SwingOptimizationSetup& setup) {
+  if (setup.enforce_range_of_motion &&
+      std::any_of(f.rom_excess.begin(), f.rom_excess.end(), [](double e) { return e > 0.0; }))
+    return kRomBase;
+  if (setup.enforce_segment_intersections && f.segment_intersections > 0) return kIntersectionBase;
+  if (f.ground_contact) return kGroundBase;
+  return -std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+const char* costLevelName(CostLevel level) {
+  switch (level) {
+    case CostLevel::Feasible: return "feasible";
+    case CostLevel::WindowMissed: return "window_missed";
+    case CostLevel::GroundContact: return "ground_contact";
+    case CostLevel::SegmentIntersection: return "segment_intersection";
+    case CostLevel::RangeOfMotion: return "range_of_motion";
+    case CostLevel::SimulationFailed: return "simulation_failed";
+  }
+  return "unknown";
+}
+
+double driveCost_yd(double carry_yd, double offline_yd) {
+  const double o = offline_yd / 15.0;  // half a PGA Tour fairway (Sec. 3.5.1)
+  return -carry_yd + o * o;
+}
+
+SwingOptimizationSetup nominalSetup(const shaft::ClubDescription& club) {
+  SwingOptimizationSetup s;
+  s.club = club;
+  s.club.length_m = units::inToM(46.0);  // Sec. 5.1: length-scaled A1
+  s.club_model = "rigid";
+  s.address.tee_height_m = units::inToM(3.5);  // 4 in tee, 0.5 in in the ground (Sec. 5.1)
+  s.space.t_sim_s = s.swing.duration_s;
+  return s;
+}
+
+SwingOptimizationSetup optimizationSetupFrom(const DriveSetup& d) {
+  SwingOptimizationSetup s;
+  s.golfer = d.golfer;
+  s.club_model = d.club_model;
+  s.club = d.club;
+  s.address = d.address;
+  s.address.tee_height_m = d.tee.ballBottomHeight_m();
+  s.swing = d.swing;
+  s.ball = impactBall(d.flight.ball);
+  s.address.ball_radius_m = s.ball.radius_m;
+  s.flight = d.flight;
+  s.impact_model = d.impact_model;
+  s.start = d.schedule;
+  s.space.t_sim_s = d.swing.duration_s;
+  return s;
+}
+
+// Per-worker state: one golfer system and the current swing's context,
+// which the window event and the step observer read and fill.
+struct SwingCost::Worker {
+  std::unique_ptr<golfer::GolferSystem> system;
+  const SwingCost* owner = nullptr;
+  // Context of the swing in progress.
+  double ball_centre_height_m = 0.0;
+  double downswing_start_s = 0.0;
+  SwingEvaluation* result = nullptr;
+  double best_cost = std::numeric_limits<double>::infinity();
+
+  void imposeImpact(const golfer::GolferSystem& golfer, const SimTK::State& s);
+};
+
+void SwingCost::Worker::imposeImpact(const golfer::GolferSystem& golfer, const SimTK::State& s) {
+  if (s.getTime() < downswing_start_s) return;
+  const SwingOptimizationSetup& setup = owner->m_setup;
+  const Vec3 p_face = golfer.faceCentre(s);
+  if (!insideWindowXZ(p_face, owner->m_pose.face_centre_m, setup.window_forward_m,
+                      setup.window_half_width_m))
+    return;
+  ++result->window_points;
+  const Vec3 n_G = impact::faceCentreNormal(setup.club.head, golfer.headRotation(s));
+  impact::ImpactInput in;
+  in.head = setup.club.head;
+  in.ball = setup.ball;
+  in.head_state = golfer.headState(s, setup.club.head.p_HCg_InH);
+  in.p_GBallCentre = p_face + n_G * setup.ball.radius_m;
+  try {
+    const impact::ImpactResult hit = impact::impact(in, owner->m_impact_model);
+    if (!hit.on_face) return;
+    ballflight::BallState start{in.p_GBallCentre, hit.ball_velocity_InG, hit.ball_spin_InG};
+    const ballflight::FlightResult flight = ballflight::fly(setup.flight, start);
+    if (!flight.landed) return;
+    const double carry = units::mToYd(flight.carry_m), offline = units::mToYd(flight.offline_m);
+    const double j = driveCost_yd(carry, offline);
+    if (!(j < best_cost)) return;
+    best_cost = j;
+    SwingEvaluation& r = *result;
+    r.struck = true;
+    r.impact_time_s = s.getTime();
+    r.p_GBallCentre_m = in.p_GBallCentre;
+    r.impact = hit;
+    r.flight = flight;
+    r.carry_yd = carry;
+    r.offline_yd = offline;
+    r.apex_yd = units::mToYd(flight.apex_m);
+    const Vec3 v = golfer.faceVelocity(s);
+    DeliveryNumbers& d = r.delivery;
+    d.clubhead_speed_mps = norm(v);
+    d.attack_angle_rad = std::atan2(v.y, std::hypot(v.x, v.z));
+    d.path_rad = std::atan2(v.z, v.x);
+    d.face_angle_rad = std::atan2(n_G.z, n_G.x);
+    d.dynamic_loft_rad = std::atan2(n_G.y, std::hypot(n_G.x, n_G.z));
+  } catch (const InputError&) {
+    // The face is not approaching the ball here (e.g. at the top of the
+    // arc): no impact is possible at this point.
+  }
+}
+
+SwingCost::SwingCost(const SwingOptimizationSetup& setup, int workers)
+    : m_setup(setup), m_space(setup.space) {
+  if (workers < 1) throw std::invalid_argument("SwingCost: at least one worker");
+  const double margin = setup.rom_search_margin_rad;
+  if (!(margin >= 0.0 && margin <= 0.05))
+    throw InputError("rom_search_margin_rad must be in [0, 0.05], got " + std::to_string(margin));
+  for (int c = 0; c < golfer::kNumCoords; ++c) {
+    auto& range = m_setup.golfer.range_of_motion[std::size_t(c)];
+    const double m = c == golfer::kPelvisX ? 0.01 * margin : margin;
+    range = {range.first + m, range.second - m};
+  }
+  m_club = shaft::makeClubModel(setup.club_model, setup.club);
+  m_pose = golfer::solveAddress(setup.golfer, *m_club, setup.address);
+  if (!m_pose.converged)
+    throw InputError("the address pose did not converge (" + m_pose.status +
+                     "); check the club length, tee height and golfer size");
+  m_impact_model = impact::impactModel(setup.impact_model);
+  impact::validateBall(setup.ball);
+  impact::validateClubhead(setup.club.head);
+  ballflight::validate(setup.flight);
+  for (int w = 0; w < workers; ++w) {
+    m_workers.push_back(std::make_unique<Worker>());
+    m_workers.back()->owner = this;
+  }
+}
+
+SwingCost::~SwingCost() = default;
+
+SwingEvaluation SwingCost::evaluate(const std::vector<double>& x_in, int worker, double abandon_above) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  Worker& w = *m_workers.at(std::size_t(worker));
+  SwingEvaluation r;
+  const std::vector<double> x = m_space.repair(x_in);
+  double d2 = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) d2 += (x[i] - x_in[i]) * (x[i] - x_in[i]);
+  r.repair_distance = std::sqrt(d2);
+
+  const golfer::ActivationSchedule schedule = m_space.toSchedule(x);
+  const SchedulePointExtras extras = m_space.extras(x);
+  r.tee_height_m = extras.has_tee_height ? extras.tee_height_m : m_setup.address.tee_height_m;
+  w.ball_centre_height_m = r.tee_height_m + m_setup.ball.radius_m;
+  w.downswing_start_s = ScheduleSpace::downswingStart(schedule);
+  w.result = &r;
+  w.best_cost = std::numeric_limits<double>::infinity();
+  try {
+    if (!w.system) {
+      golfer::SwingSettings settings = m_setup.swing;
+      settings.sample_interval_s = -1.0;  // no time series
+      golfer::SwingEvent window;
+      window.name = "ball_window";
+      window.direction = golfer::SwingEvent::Direction::Both;
+      window.earliest_s = 0.0;  // the downswing start varies per swing: checked in the handler
+      const impact::Clubhead head = m_setup.club.head;
+      const double radius = m_setup.ball.radius_m;
+      Worker* wp = &w;
+      // Zero when a ball touching the face centre is at its teed height.
+      window.witness = [wp, head, radius](const golfer::GolferSystem& g, const SimTK::State& s) {
+        return ballCentreAtFaceCentre(g, s, head, radius).y - wp->ball_centre_height_m;
+      };
+      window.on_event = [wp](const golfer::GolferSystem& g, SimTK::State& s) {
+        wp->imposeImpact(g, s);
+        return false;
+      };
+      w.system = std::make_unique<golfer::GolferSystem>(m_setup.golfer, *m_club, m_pose, schedule,
+                                                        settings, std::vector{window});
+    }
+    w.system->setSchedule(schedule);
+    golfer::BallWindow window;
+    window.p_GFaceAtAddress_m = m_pose.face_centre_m;
+    window.forward_m = m_setup.window_forward_m;
+    window.half_width_z_m = m_setup.window_half_width_m;
+    window.ball_centre_height_m = w.ball_centre_height_m;
+    golfer::FeasibilityOptions checks;
+    checks.check_follow_through = m_setup.check_follow_through;
+    golfer::FeasibilityMonitor monitor(*w.system, window, w.downswing_start_s, checks);
+    const bool may_abandon = abandon_above < kRomBase;
+    const golfer::SwingResult swing = golfer::simulateSwing(
+        *w.system, [&](const golfer::GolferSystem& g, const SimTK::State& s) {
+          monitor.observe(g, s);
+          const golfer::FeasibilityReport& so_far = monitor.report();
+          if (may_abandon && costFloor(so_far, m_setup) > abandon_above) {
+            r.abandoned = true;
+            return true;
+          }
+          // Once the checks have ended the face is past the window, where
+          // no impact point lies: the cost is settled, the rest of the
+          // follow-through need not be integrated.
+          return so_far.checks_ended_s >= 0.0;
+        });
+    const golfer::FeasibilityReport& f = monitor.report();
+    r.min_window_distance_m = f.min_window_distance_m;
+    r.max_ground_penetration_m = f.max_ground_penetration_m;
+    r.joints_beyond_rom = f.joints_beyond_rom;
+    r.rom_excess = f.rom_excess;
+    r.rom_excess_time_s = f.rom_excess_time_s;
+    for (double e : f.rom_excess) r.rom_excess_sum += e;
+    r.intersecting_pairs = f.intersecting_pairs;
+    r.segment_intersections = f.segment_intersections;
+    r.intersection_time_s = f.intersection_time_s;
+    r.peak_clubhead_speed_mps = swing.peak_clubhead_speed_mps;
+    r.max_loop_error_m = swing.max_loop_error_m;
+    r.simulated_time_s = swing.stopped_at_s >= 0.0 ? swing.stopped_at_s : m_setup.swing.duration_s;
+    // Sec. 3.5.3's if/else, worst first; each level's amount is capped
+    // below the gap to the next level.
+    if (m_setup.enforce_range_of_motion && f.joints_beyond_rom > 0) {
+      r.level = CostLevel::RangeOfMotion;
+      r.cost = kRomBase + 1e4 * f.joints_beyond_rom + 1e4 * std::min(r.rom_excess_sum, 50.0);
+    } else if (m_setup.enforce_segment_intersections && f.segment_intersections > 0) {
+      r.level = CostLevel::SegmentIntersection;
+      r.cost = kIntersectionBase + 1e4 * std::min(f.segment_intersections, 50) +
+               1e4 * std::min(f.intersection_time_s, 10.0);
+    } else if (f.ground_contact) {
+      r.level = CostLevel::GroundContact;
+      r.cost = kGroundBase +
+               1e5 * std::min(f.max_ground_penetration_m - f.ground_allowance_m, 0.8);
+    } else if (r.struck) {
+      r.level = CostLevel::Feasible;
+      r.cost = std::min(driveCost_yd(r.carry_yd, r.offline_yd), kFeasibleCap);
+    } else {
+      r.level = CostLevel::WindowMissed;
+      r.cost = kWindowBase + 1e3 * std::min(r.min_window_distance_m, 8.0);
+    }
+  } catch (const std::exception& e) {
+    r = SwingEvaluation{};
+    r.repair_distance = std::sqrt(d2);
+    r.level = CostLevel::SimulationFailed;
+    r.cost = kFailureCost;
+    r.failure = e.what();
+    w.system.reset();  // rebuild: the failed integration may have left it inconsistent
+  }
+  r.cost += kRepairWeight * d2 * (1.0 + std::fabs(r.cost));
+  w.result = nullptr;
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return r;
+}
+
+}  // namespace golfdrive::scenarios

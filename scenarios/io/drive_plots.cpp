@@ -1,0 +1,190 @@
+// The drive's plots (drive_plots.h) on the project's PNG plotter.
+#include "scenarios/io/drive_plots.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+
+#include "core/input_error.h"
+#include "core/units.h"
+#include "scenarios/io/plot.h"
+
+namespace golfdrive::scenarios {
+namespace {
+
+using Rgb = std::array<std::uint8_t, 3>;
+// Tableau 10: distinct on white and for the common colour-vision deficiencies.
+constexpr Rgb kPalette[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44},  {214, 39, 40},
+                            {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {127, 127, 127}};
+constexpr Rgb kImpactRgb{0, 0, 0};
+
+struct Table {
+  const std::vector<std::string>& columns;
+  const std::vector<std::vector<double>>& rows;
+  int find(const std::string& name) const {
+    const auto it = std::find(columns.begin(), columns.end(), name);
+    return it == columns.end() ? -1 : int(it - columns.begin());
+  }
+  std::vector<double> column(int c, double factor) const {
+    std::vector<double> v;
+    v.reserve(rows.size());
+    for (const auto& r : rows) v.push_back(r[c] * factor);
+    return v;
+  }
+};
+
+std::string stem(const std::string& column, const std::string& suffix) {
+  return column.substr(0, column.size() - suffix.size());
+}
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// A vertical line at the impact time across the plot's data range.
+void markImpact(Plot& p, double t_impact) {
+  if (!std::isfinite(t_impact)) return;
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& s : p.series)
+    for (double y : s.y)
+      if (std::isfinite(y)) lo = std::min(lo, y), hi = std::max(hi, y);
+  if (!(lo <= hi)) return;
+  char label[48];
+  std::snprintf(label, sizeof label, "impact %.3f s", t_impact);
+  p.addLine(label, {t_impact, t_impact}, {lo, hi}, kImpactRgb);
+}
+
+class Writer {
+public:
+  Writer(std::string dir, DrivePlotFiles& out) : m_dir(std::move(dir)), m_out(out) {}
+  void write(const std::string& file, Plot& p, const std::string& why_empty) {
+    if (p.series.empty()) {
+      m_out.skipped.push_back(file + ": " + why_empty);
+      return;
+    }
+    const std::string path = (std::filesystem::path(m_dir) / file).string();
+    p.writePng(path);
+    m_out.written.push_back(path);
+  }
+
+private:
+  std::string m_dir;
+  DrivePlotFiles& m_out;
+};
+
+Plot swingPlot(const std::string& title, const std::string& y_label) {
+  Plot p;
+  p.title = title;
+  p.x_label = "time (s)";
+  p.y_label = y_label;
+  return p;
+}
+
+void swingPlots(const Table& t, double t_impact, Writer& w, DrivePlotFiles& out) {
+  const int time = t.find("time_s");
+  if (time < 0 || t.rows.empty()) {
+    for (const char* f : {"joint_angles_trunk.png", "joint_angles_lead_arm.png", "joint_angles_trail_arm.png",
+                          "pelvis_shift.png", "clubhead_speed.png", "shaft_deflection.png", "shaft_twist.png"})
+      out.skipped.push_back(std::string(f) + (time < 0 ? ": no time_s column" : ": no swing rows"));
+    return;
+  }
+  const std::vector<double> time_s = t.column(time, 1.0);
+  const auto add = [&](Plot& p, int c, const std::string& label, double factor) {
+    p.addLine(label, time_s, t.column(c, factor), kPalette[p.series.size() % std::size(kPalette)]);
+  };
+  // Joint angles, grouped by the joint name's first word (golfer::jointTable names).
+  struct Group {
+    const char* file;
+    const char* title;
+    std::function<bool(const std::string&)> member;
+  };
+  const Group groups[] = {
+      {"joint_angles_trunk.png", "trunk rotations",
+       [](const std::string& s) { return s.rfind("pelvis_", 0) == 0 || s.rfind("torso_", 0) == 0; }},
+      {"joint_angles_lead_arm.png", "lead arm", [](const std::string& s) { return s.rfind("lead_", 0) == 0; }},
+      {"joint_angles_trail_arm.png", "trail arm", [](const std::string& s) { return s.rfind("trail_", 0) == 0; }},
+  };
+  for (const Group& g : groups) {
+    Plot p = swingPlot(std::string(g.title) + " through the swing", "joint angle (deg)");
+    for (size_t c = 0; c < t.columns.size(); ++c)
+      if (endsWith(t.columns[c], "_rad") && g.member(t.columns[c]))
+        add(p, int(c), stem(t.columns[c], "_rad"), units::radToDeg(1.0));
+    markImpact(p, t_impact);
+    w.write(g.file, p, "no joint angle columns of this group (<joint>_rad)");
+  }
+  Plot shift = swingPlot("pelvis shift toward the target", "pelvis x (mm)");
+  if (const int c = t.find("pelvis_x_m"); c >= 0) add(shift, c, "pelvis_x", units::mToMm(1.0));
+  markImpact(shift, t_impact);
+  w.write("pelvis_shift.png", shift, "no pelvis_x_m column");
+
+  Plot speed = swingPlot("clubhead speed (face centre)", "clubhead speed (mph)");
+  if (const int c = t.find("clubhead_speed_mph"); c >= 0) add(speed, c, "clubhead speed", 1.0);
+  markImpact(speed, t_impact);
+  w.write("clubhead_speed.png", speed, "no clubhead_speed_mph column");
+
+  Plot bend = swingPlot("shaft deflection at the tip", "deflection (mm)");
+  for (const char* name : {"shaft_lead_mm", "shaft_toe_down_mm"})
+    if (const int c = t.find(name); c >= 0) add(bend, c, stem(name, "_mm"), 1.0);
+  markImpact(bend, t_impact);
+  w.write("shaft_deflection.png", bend, "no shaft_lead_mm / shaft_toe_down_mm columns (rigid club)");
+
+  Plot twist = swingPlot("shaft twist at the tip", "twist (deg)");
+  if (const int c = t.find("shaft_twist_deg"); c >= 0) add(twist, c, "shaft twist", 1.0);
+  markImpact(twist, t_impact);
+  w.write("shaft_twist.png", twist, "no shaft_twist_deg column (rigid club)");
+}
+
+void flightPlots(const std::vector<ballflight::TrajectorySample>& traj, Writer& w) {
+  // From the launch point, so the side view reads carry and apex directly.
+  std::vector<double> x_yd, y_yd, z_yd;
+  if (!traj.empty()) {
+    const Vec3 p0 = traj.front().position_m_InG;
+    for (const auto& s : traj) {
+      x_yd.push_back(units::mToYd(s.position_m_InG.x - p0.x));
+      y_yd.push_back(units::mToYd(s.position_m_InG.y - p0.y));
+      z_yd.push_back(units::mToYd(s.position_m_InG.z - p0.z));
+    }
+  }
+  Plot side;
+  side.title = "ball flight from the side";
+  side.x_label = "downrange from the tee (yd)";
+  side.y_label = "height above the tee (yd)";
+  if (!traj.empty()) side.addLine("", x_yd, y_yd, kPalette[0]);
+  w.write("ball_trajectory_side.png", side, "no flight trajectory");
+
+  // Seen from above and behind: the target up the page, right of the target line right.
+  Plot top;
+  top.title = "ball flight from above";
+  top.x_label = "offline (yd, + right)";
+  top.y_label = "downrange from the tee (yd)";
+  if (!traj.empty()) {
+    top.addLine("", z_yd, x_yd, kPalette[0]);
+    top.addLine("target line", {0.0, 0.0}, {0.0, *std::max_element(x_yd.begin(), x_yd.end())}, {150, 150, 150});
+  }
+  w.write("ball_trajectory_top.png", top, "no flight trajectory");
+}
+
+}  // namespace
+
+DrivePlotFiles writeDrivePlots(const std::string& out_dir, const std::vector<std::string>& swing_columns,
+                               const std::vector<std::vector<double>>& swing_rows,
+                               const std::vector<ballflight::TrajectorySample>& flight_trajectory,
+                               double impact_time_s) {
+  for (size_t i = 0; i < swing_rows.size(); ++i)
+    if (swing_rows[i].size() != swing_columns.size())
+      throw InputError("drive plots: swing row " + std::to_string(i + 1) + " has " +
+                       std::to_string(swing_rows[i].size()) + " values for " +
+                       std::to_string(swing_columns.size()) + " columns");
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (!std::filesystem::is_directory(out_dir)) throw InputError(out_dir + ": cannot create the plots directory");
+  DrivePlotFiles out;
+  Writer w(out_dir, out);
+  swingPlots(Table{swing_columns, swing_rows}, impact_time_s, w, out);
+  flightPlots(flight_trajectory, w);
+  return out;
+}
+
+}  // namespace golfdrive::scenarios

@@ -1,0 +1,33 @@
+#include "scenarios/io/png_image.h"
+
+#include <png.h>
+
+#include <csetjmp>
+#include <cstdio>
+
+#include "core/input_error.h"
+
+namespace golfdrive::scenarios {
+
+void writePng(const std::string& path, const RgbImage& image) {
+  FILE* file = std::fopen(path.c_str(), "wb");
+  if (!file) throw InputError(path + ": cannot write (is the directory there and writable?)");
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    std::fclose(file);
+    throw InputError(path + ": PNG encoding failed");
+  }
+  png_init_io(png, file);
+  png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int row = 0; row < image.height; ++row)
+    png_write_row(png, const_cast<png_bytep>(image.rgb.data() + size_t(row) * image.width * 3));
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  if (std::fclose(file) != 0) throw InputError(path + ": write failed");
+}
+
+}  // namespace golfdrive::scenarios

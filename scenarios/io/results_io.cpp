@@ -1,0 +1,109 @@
+#include "scenarios/io/results_io.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "core/input_error.h"
+#include "core/units.h"
+#include "core/version.h"
+
+namespace golfdrive::scenarios {
+
+nlohmann::json resultsHeader(const Scenario& s) {
+  nlohmann::json j;
+  j["golfdrive_version"] = versionString();
+  j["scenario"] = {{"file", s.source_name}, {"sha256", s.sha256}, {"name", s.name}};
+  j["seed"] = s.seed;
+  j["task"] = s.task;
+  j["flight_integrator"] = {{"method", "dormand_prince_5_4"},
+                            {"relative_tolerance", s.flight.integrator.relative_tolerance},
+                            {"absolute_tolerance", s.flight.integrator.absolute_tolerance}};
+  return j;
+}
+
+void addLaunchKeys(nlohmann::json& j, const LaunchConditions& l) {
+  j["ball_speed_mph"] = units::mpsToMph(l.ball_speed_mps);
+  j["launch_angle_deg"] = units::radToDeg(l.launch_angle_rad);
+  j["launch_direction_deg"] = units::radToDeg(l.launch_direction_rad);
+  j["backspin_rpm"] = units::radpsToRpm(l.backspin_radps);
+  j["sidespin_rpm"] = units::radpsToRpm(l.sidespin_radps);
+  j["spin_axis_deg"] = units::radToDeg(std::atan2(l.sidespin_radps, l.backspin_radps));
+}
+
+void addFlightKeys(nlohmann::json& j, const ballflight::FlightResult& r) {
+  j["carry_yd"] = units::mToYd(r.carry_m);
+  j["offline_yd"] = units::mToYd(r.offline_m);
+  j["apex_yd"] = units::mToYd(r.apex_m);
+  j["flight_time_s"] = r.flight_time_s;
+  j["landing_angle_deg"] = units::radToDeg(r.landing_angle_rad);
+  j["landing_speed_mph"] = units::mpsToMph(r.landing_speed_mps);
+  j["landing_spin_rpm"] = units::radpsToRpm(r.landing_spin_radps);
+}
+
+std::string trajectoryCsv(const std::vector<ballflight::TrajectorySample>& samples) {
+  std::string out = "time_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,spin_rate_rpm\n";
+  char line[256];
+  for (const auto& s : samples) {
+    std::snprintf(line, sizeof line, "%.4f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.2f\n", s.time_s,
+                  s.position_m_InG.x, s.position_m_InG.y, s.position_m_InG.z, s.velocity_mps_InG.x,
+                  s.velocity_mps_InG.y, s.velocity_mps_InG.z, units::radpsToRpm(s.spin_rate_radps));
+    out += line;
+  }
+  return out;
+}
+
+void writeFileAtomically(const std::string& path, const std::string& content) {
+  const std::string partial = path + ".partial";
+  {
+    std::ofstream f(partial, std::ios::binary | std::ios::trunc);
+    if (!f) throw InputError(path + ": cannot write (is the directory there and writable?)");
+    f.write(content.data(), static_cast<std::streamsize>(content.size()));
+    f.flush();
+    if (!f) {
+      std::error_code ignored;
+      std::filesystem::remove(partial, ignored);
+      throw InputError(path + ": write failed (disk full?)");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(partial, path, ec);
+  if (ec) {
+    std::filesystem::remove(partial, ec);
+    throw InputError(path + ": cannot rename the finished file into place");
+  }
+}
+
+namespace {
+const char* side(double v, const char* negative, const char* positive) {
+  return v < 0.0 ? negative : positive;
+}
+}  // namespace
+
+void printLaunchSummary(std::ostream& out, const LaunchConditions& l) {
+  char buf[256];
+  const double dir = units::radToDeg(l.launch_direction_rad);
+  const double side_rpm = units::radpsToRpm(l.sidespin_radps);
+  std::snprintf(buf, sizeof buf,
+                "Launch   %.1f mph, %.1f deg up, %.1f deg %s; backspin %.0f rpm, sidespin %.0f rpm "
+                "(curving %s)\n",
+                units::mpsToMph(l.ball_speed_mps), units::radToDeg(l.launch_angle_rad),
+                std::fabs(dir), side(dir, "left", "right"), units::radpsToRpm(l.backspin_radps),
+                std::fabs(side_rpm), side(side_rpm, "left", "right"));
+  out << buf;
+}
+
+void printFlightSummary(std::ostream& out, const ballflight::FlightResult& r) {
+  char buf[256];
+  const double off = units::mToYd(r.offline_m);
+  std::snprintf(buf, sizeof buf,
+                "Flight   carry %.1f yd, %.1f yd %s, apex %.1f yd, %.2f s in the air, lands at "
+                "%.1f deg, %.1f mph\n",
+                units::mToYd(r.carry_m), std::fabs(off), side(off, "left", "right"),
+                units::mToYd(r.apex_m), r.flight_time_s, units::radToDeg(r.landing_angle_rad),
+                units::mpsToMph(r.landing_speed_mps));
+  out << buf;
+}
+
+}  // namespace golfdrive::scenarios

@@ -1,0 +1,39 @@
+#pragma once
+/// @file
+/// Results files: JSON objects with the keys of conventions.md (units in
+/// their names) and CSV time series; every file records the project
+/// version, the scenario hash, the seed and the integrator accuracy.
+
+#include <nlohmann/json.hpp>
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "ballflight/ballflight.h"
+#include "core/launch.h"
+#include "scenarios/config/scenario.h"
+
+namespace golfdrive::scenarios {
+
+/// version, scenario {file, sha256, name}, seed, task, ball-flight integrator.
+nlohmann::json resultsHeader(const Scenario& s);
+/// ball_speed_mph, launch_angle_deg, launch_direction_deg, backspin_rpm,
+/// sidespin_rpm, spin_axis_deg.
+void addLaunchKeys(nlohmann::json& j, const LaunchConditions& launch);
+/// carry_yd, offline_yd, apex_yd, flight_time_s, landing_angle_deg,
+/// landing_speed_mph, landing_spin_rpm.
+void addFlightKeys(nlohmann::json& j, const ballflight::FlightResult& r);
+
+/// time_s, x_m, y_m, z_m, vx_mps, vy_mps, vz_mps, spin_rate_rpm.
+std::string trajectoryCsv(const std::vector<ballflight::TrajectorySample>& samples);
+
+/// Writes `<path>.partial`, then renames it to `path`: a reader never sees
+/// a half-written file under the final name. Removes the partial file and
+/// throws InputError if anything fails.
+void writeFileAtomically(const std::string& path, const std::string& content);
+
+void printLaunchSummary(std::ostream& out, const LaunchConditions& launch);
+void printFlightSummary(std::ostream& out, const ballflight::FlightResult& r);
+
+}  // namespace golfdrive::scenarios

@@ -1,0 +1,232 @@
+// The replay file (replay.h): gzip-compressed little-endian binary.
+//   "GDREPLAY" u32 version  f64 event_time_s  u32 frames
+//   per frame:  f64 time_s  u32 shapes
+//   per shape:  u8 kind u8 draw u8 r g b u8 opacity f32 line_width
+//               f32 X_GS[12] f32 scale[3] f32 size[n(kind)]
+//               Text: u32 length, bytes; Mesh: u32 n, f32 vertices[n]; u32 m, i32 faces[m]
+// zlib comes with libpng (PNG::PNG links it); gzread also reads an
+// uncompressed file, which then fails the magic check.
+#include <zlib.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+
+#include "core/input_error.h"
+#include "scenarios/replay/replay.h"
+
+namespace golfdrive::scenarios {
+namespace {
+
+constexpr char kMagic[8] = {'G', 'D', 'R', 'E', 'P', 'L', 'A', 'Y'};
+constexpr std::uint32_t kVersion = 1;
+// Bounds a reader accepts: far above any run (a 2 s swing at 2 kHz is
+// 4,000 frames), low enough that a corrupt count cannot exhaust memory.
+constexpr std::uint32_t kMaxFrames = 1'000'000, kMaxShapes = 1'000'000, kMaxItems = 50'000'000;
+
+using Kind = ReplayShape::Kind;
+
+// How many of `size` a kind uses.
+int sizeCount(Kind k) {
+  switch (k) {
+    case Kind::Point: case Kind::Brick: case Kind::Ellipsoid: return 3;
+    case Kind::Line: return 6;
+    case Kind::Cylinder: case Kind::Torus: return 2;
+    case Kind::Circle: case Kind::Sphere: case Kind::Frame: return 1;
+    case Kind::Arrow: return 7;
+    case Kind::Cone: return 8;
+    case Kind::Text: case Kind::Mesh: return 0;
+  }
+  return 0;
+}
+
+struct GzCloser {
+  void operator()(gzFile_s* f) const {
+    if (f) gzclose(f);
+  }
+};
+using Gz = std::unique_ptr<gzFile_s, GzCloser>;
+
+class Writer {
+public:
+  explicit Writer(const std::string& path) : m_f(gzopen(path.c_str(), "wb6")) {}
+  bool open() const { return bool(m_f); }
+  template <class T>
+  void put(const T& v) { bytes(&v, sizeof v); }
+  void bytes(const void* p, size_t n) {
+    if (n && ok && gzwrite(m_f.get(), p, unsigned(n)) != int(n)) ok = false;
+  }
+  bool close() { return gzclose(m_f.release()) == Z_OK && ok; }
+  bool ok = true;
+
+private:
+  Gz m_f;
+};
+
+void writeShape(Writer& w, const ReplayShape& s) {
+  w.put(std::uint8_t(s.kind));
+  w.put(std::uint8_t(s.draw));
+  w.bytes(s.rgb.data(), 3);
+  w.put(s.opacity);
+  w.put(s.line_width_px);
+  w.bytes(s.X_GS.data(), sizeof s.X_GS);
+  w.bytes(s.scale.data(), sizeof s.scale);
+  w.bytes(s.size.data(), sizeof(float) * sizeCount(s.kind));
+  if (s.kind == Kind::Text) {
+    w.put(std::uint32_t(s.text.size()));
+    w.bytes(s.text.data(), s.text.size());
+  }
+  if (s.kind == Kind::Mesh) {
+    w.put(std::uint32_t(s.mesh_vertices_m.size()));
+    w.bytes(s.mesh_vertices_m.data(), sizeof(float) * s.mesh_vertices_m.size());
+    w.put(std::uint32_t(s.mesh_faces.size()));
+    w.bytes(s.mesh_faces.data(), sizeof(std::int32_t) * s.mesh_faces.size());
+  }
+}
+
+class Reader {
+public:
+  explicit Reader(const std::string& path) : m_path(path), m_f(gzopen(path.c_str(), "rb")) {}
+  bool open() const { return bool(m_f); }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(m_path + ": " + where + (where.empty() ? "" : ": ") + what);
+  }
+  void bytes(void* p, size_t n) {
+    if (n == 0) return;
+    const int got = gzread(m_f.get(), p, unsigned(n));
+    if (got != int(n)) {
+      int code = Z_OK;
+      const char* msg = gzerror(m_f.get(), &code);
+      fail(code != Z_OK && code != Z_STREAM_END ? std::string("corrupt (") + msg + ")"
+                                                : std::string("truncated"));
+    }
+  }
+  template <class T>
+  T get() {
+    T v;
+    bytes(&v, sizeof v);
+    return v;
+  }
+  float finite() {
+    const float v = get<float>();
+    if (!std::isfinite(v)) fail("a non-finite number");
+    return v;
+  }
+  std::uint32_t count(std::uint32_t max, const char* what) {
+    const auto n = get<std::uint32_t>();
+    if (n > max) fail(std::string("implausible ") + what + " count " + std::to_string(n));
+    return n;
+  }
+  // Reading past the end makes zlib check the gzip trailer (CRC, length).
+  void expectEnd() {
+    char extra;
+    if (gzread(m_f.get(), &extra, 1) != 0) fail("data after the last frame");
+    int code = Z_OK;
+    const char* msg = gzerror(m_f.get(), &code);
+    if (code != Z_OK && code != Z_STREAM_END) fail(std::string("corrupt (") + msg + ")");
+  }
+  std::string where;
+
+private:
+  std::string m_path;
+  Gz m_f;
+};
+
+ReplayShape readShape(Reader& r) {
+  ReplayShape s;
+  const auto kind = r.get<std::uint8_t>(), draw = r.get<std::uint8_t>();
+  if (kind > std::uint8_t(Kind::Cone)) r.fail("unknown shape kind " + std::to_string(kind));
+  if (draw > std::uint8_t(ReplayShape::Draw::Surface)) r.fail("unknown drawing mode " + std::to_string(draw));
+  s.kind = Kind(kind);
+  s.draw = ReplayShape::Draw(draw);
+  r.bytes(s.rgb.data(), 3);
+  s.opacity = r.get<std::uint8_t>();
+  s.line_width_px = r.finite();
+  for (float& x : s.X_GS) x = r.finite();
+  for (float& x : s.scale) x = r.finite();
+  for (int i = 0; i < sizeCount(s.kind); ++i) s.size[i] = r.finite();
+  if (s.kind == Kind::Text) {
+    s.text.resize(r.count(kMaxItems, "text byte"));
+    r.bytes(s.text.data(), s.text.size());
+  }
+  if (s.kind == Kind::Mesh) {
+    s.mesh_vertices_m.resize(r.count(kMaxItems, "mesh vertex"));
+    for (float& x : s.mesh_vertices_m) x = r.finite();
+    s.mesh_faces.resize(r.count(kMaxItems, "mesh face index"));
+    r.bytes(s.mesh_faces.data(), sizeof(std::int32_t) * s.mesh_faces.size());
+    const int vertices = int(s.mesh_vertices_m.size() / 3);
+    for (size_t i = 0; i < s.mesh_faces.size(); i += 1 + size_t(s.mesh_faces[i])) {
+      const int n = s.mesh_faces[i];
+      if (n < 0 || i + 1 + size_t(n) > s.mesh_faces.size()) r.fail("a mesh face runs past its list");
+      for (int k = 1; k <= n; ++k)
+        if (s.mesh_faces[i + k] < 0 || s.mesh_faces[i + k] >= vertices) r.fail("a mesh face names a missing vertex");
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+bool ReplayShape::operator==(const ReplayShape& o) const {
+  return kind == o.kind && draw == o.draw && rgb == o.rgb && opacity == o.opacity &&
+         line_width_px == o.line_width_px && X_GS == o.X_GS && scale == o.scale && size == o.size &&
+         text == o.text && mesh_vertices_m == o.mesh_vertices_m && mesh_faces == o.mesh_faces;
+}
+
+void writeReplay(const std::string& path, const Replay& replay) {
+  const std::string tmp = path + ".tmp";
+  Writer w(tmp);
+  if (!w.open()) throw InputError(path + ": cannot write the replay file");
+  w.bytes(kMagic, sizeof kMagic);
+  w.put(kVersion);
+  w.put(replay.event_time_s);
+  w.put(std::uint32_t(replay.frames.size()));
+  for (const ReplayFrame& f : replay.frames) {
+    w.put(f.time_s);
+    w.put(std::uint32_t(f.shapes.size()));
+    for (const ReplayShape& s : f.shapes) writeShape(w, s);
+  }
+  std::error_code ec;
+  if (!w.close() || (std::filesystem::rename(tmp, path, ec), ec)) {
+    std::filesystem::remove(tmp, ec);
+    throw InputError(path + ": cannot write the replay file");
+  }
+}
+
+Replay readReplay(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such replay file");
+  Reader r(path);
+  if (!r.open()) throw InputError(path + ": cannot open the replay file");
+  r.where = "header";
+  char magic[sizeof kMagic];
+  r.bytes(magic, sizeof magic);
+  if (std::memcmp(magic, kMagic, sizeof kMagic) != 0) r.fail("not a golfdrive replay file");
+  const auto version = r.get<std::uint32_t>();
+  if (version != kVersion)
+    r.fail("replay format version " + std::to_string(version) + " (this golfdrive reads version " +
+           std::to_string(kVersion) + ")");
+  Replay replay;
+  replay.event_time_s = r.get<double>();
+  const std::uint32_t frames = r.count(kMaxFrames, "frame");
+  replay.frames.resize(frames);
+  for (std::uint32_t i = 0; i < frames; ++i) {
+    ReplayFrame& f = replay.frames[i];
+    r.where = "frame " + std::to_string(i + 1) + " of " + std::to_string(frames);
+    f.time_s = r.get<double>();
+    if (!std::isfinite(f.time_s) || (i > 0 && f.time_s < replay.frames[i - 1].time_s))
+      r.fail("time not finite or earlier than the previous frame's");
+    f.shapes.resize(r.count(kMaxShapes, "shape"));
+    for (size_t k = 0; k < f.shapes.size(); ++k) {
+      r.where = "frame " + std::to_string(i + 1) + " of " + std::to_string(frames) + ", shape " +
+                std::to_string(k + 1);
+      f.shapes[k] = readShape(r);
+    }
+  }
+  r.where = "end";
+  r.expectEnd();
+  return replay;
+}
+
+}  // namespace golfdrive::scenarios

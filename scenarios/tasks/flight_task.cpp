@@ -1,0 +1,91 @@
+#include "scenarios/tasks/flight_task.h"
+
+#include <charconv>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "core/input_error.h"
+#include "core/units.h"
+#include "optim/optim.h"
+#include "scenarios/io/results_io.h"
+#include "scenarios/io/shot_csv.h"
+
+namespace golfdrive::scenarios {
+namespace {
+
+void appendFixed(std::string& out, double v, int decimals) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+  out.append(buf, r.ptr);
+}
+
+}  // namespace
+
+std::size_t runFlightCsvBatch(const std::string& in_path, const std::string& out_path,
+                              const ballflight::FlightParams& params, int threads) {
+  ballflight::validate(params);
+  const CsvTable table = readCsvFile(in_path);
+  const std::vector<MeasuredShot> shots = readMeasuredShots(table);
+
+  std::vector<ballflight::FlightResult> results(shots.size());
+  optim::parallelFor(shots.size(), threads, [&](std::size_t i) {
+    results[i] = ballflight::fly(params, ballflight::standAloneStart(shots[i].launch, params.ball));
+    if (!results[i].landed)
+      throw InputError(in_path + ":" + std::to_string(shots[i].line) + ": the ball is still in " +
+                       "the air after max_flight_time_s");
+  });
+
+  std::string out;
+  out.reserve(table.text.size() + shots.size() * 48 + 128);
+  out.append(table.header_raw);
+  out.append(",sim_carry_yd,sim_offline_yd,sim_apex_yd,sim_flight_time_s,sim_landing_angle_deg\n");
+  for (std::size_t i = 0; i < shots.size(); ++i) {
+    const auto& r = results[i];
+    out.append(table.rows[i].raw);
+    out.push_back(',');
+    appendFixed(out, units::mToYd(r.carry_m), 3);
+    out.push_back(',');
+    appendFixed(out, units::mToYd(r.offline_m), 3);
+    out.push_back(',');
+    appendFixed(out, units::mToYd(r.apex_m), 3);
+    out.push_back(',');
+    appendFixed(out, r.flight_time_s, 4);
+    out.push_back(',');
+    appendFixed(out, units::radToDeg(r.landing_angle_rad), 3);
+    out.push_back('\n');
+  }
+  writeFileAtomically(out_path, out);
+  return shots.size();
+}
+
+void runFlightScenario(const Scenario& s, const std::string& out_dir) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const ballflight::FlightResult r =
+      ballflight::fly(s.flight, ballflight::standAloneStart(s.launch, s.flight.ball));
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (!r.landed) throw InputError(s.source_name + ": the ball is still in the air after max_flight_time_s");
+
+  nlohmann::json j = resultsHeader(s);
+  addLaunchKeys(j, s.launch);
+  addFlightKeys(j, r);
+  j["air_density_kgm3"] = s.flight.air_density_kgm3;
+  const Vec3 w = s.flight.wind.velocity_mps_InG;
+  j["wind_mps"] = {w.x, w.y, w.z};
+  j["wall_time_s"] = wall_s;
+
+  std::filesystem::create_directories(out_dir);
+  const std::string results_path = (std::filesystem::path(out_dir) / "results.json").string();
+  const std::string flight_path = (std::filesystem::path(out_dir) / "flight.csv").string();
+  writeFileAtomically(results_path, j.dump(2) + "\n");
+  writeFileAtomically(flight_path, trajectoryCsv(r.trajectory));
+
+  printLaunchSummary(std::cout, s.launch);
+  printFlightSummary(std::cout, r);
+  std::cout << "Results  " << results_path << ", " << flight_path << "\n";
+}
+
+}  // namespace golfdrive::scenarios

@@ -1,0 +1,89 @@
+// The timing-noise study's plots (noise_task.h) on the project's PNG
+// plotter: where the noisy swings strike the face (thesis Fig. 5.3) and
+// where their balls land (Fig. 5.4).
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "core/units.h"
+#include "scenarios/tasks/noise_task.h"
+#include "scenarios/io/plot.h"
+
+namespace golfdrive::scenarios {
+namespace {
+
+using Rgb = std::array<std::uint8_t, 3>;
+constexpr Rgb kStruckRgb{31, 119, 180}, kOffFaceRgb{255, 127, 14}, kNominalRgb{0, 0, 0},
+    kOutlineRgb{127, 127, 127}, kAxisRgb{214, 39, 40};
+
+// The face outline: the ellipse of impact::Clubhead's half width and height.
+void addFaceOutline(Plot& p, const impact::Clubhead& head) {
+  std::vector<double> toe, up;
+  for (int i = 0; i <= 72; ++i) {
+    const double a = 2.0 * units::kPi * i / 72.0;
+    toe.push_back(units::mToMm(head.face_half_width_m) * std::cos(a));
+    up.push_back(units::mToMm(head.face_half_height_m) * std::sin(a));
+  }
+  p.addLine("face outline", toe, up, kOutlineRgb);
+}
+
+// The major axis through the mean, ± two standard deviations along it.
+void addMajorAxis(Plot& p, const StrikePattern& s) {
+  if (s.count < 2) return;
+  const double a = units::degToRad(s.major_axis_deg), half = 2.0 * s.major_sd_mm;
+  p.addLine("major axis (+-2 SD)",
+            {s.mean_toe_mm - half * std::cos(a), s.mean_toe_mm + half * std::cos(a)},
+            {s.mean_up_mm - half * std::sin(a), s.mean_up_mm + half * std::sin(a)}, kAxisRgb);
+}
+
+void writeStrikePlot(const std::string& path, const Scenario& sc, const NoiseStudy& study) {
+  Plot p;
+  char title[96];
+  std::snprintf(title, sizeof title, "strike locations, timings +-%g ms (0,0: face centre)",
+                study.summary["noise"]["timing_halfwidth_ms"].get<double>());
+  p.title = title;
+  p.x_label = "toe (mm, + toward the toe)";
+  p.y_label = "up (mm, + toward the crown)";
+  addFaceOutline(p, sc.drive.club.head);
+  std::vector<double> toe, up, off_toe, off_up;
+  for (const NoiseSwing& s : study.swings) {
+    const double t = units::mToMm(s.result.impact.toe_m), u = units::mToMm(s.result.impact.up_m);
+    if (s.strike == "face") toe.push_back(t), up.push_back(u);
+    if (s.strike == "off_face") off_toe.push_back(t), off_up.push_back(u);
+  }
+  if (!toe.empty()) p.addPoints("noisy swings", toe, up, kStruckRgb);
+  if (!off_toe.empty()) p.addPoints("off the face", off_toe, off_up, kOffFaceRgb);
+  addMajorAxis(p, noiseStrikePattern(study.swings));
+  if (study.nominal.impact_found)
+    p.addPoints("nominal swing", {units::mToMm(study.nominal.impact.toe_m)},
+                {units::mToMm(study.nominal.impact.up_m)}, kNominalRgb);
+  p.writePng(path);
+}
+
+void writeLandingPlot(const std::string& path, const NoiseStudy& study) {
+  Plot p;
+  p.title = "landing positions (yd from the tee)";
+  p.x_label = "carry (yd)";
+  p.y_label = "offline (yd, + right)";
+  std::vector<double> carry, offline;
+  for (const NoiseSwing& s : study.swings)
+    if (s.struck())
+      carry.push_back(units::mToYd(s.result.flight.carry_m)),
+          offline.push_back(units::mToYd(s.result.flight.offline_m));
+  if (!carry.empty()) p.addPoints("noisy swings", carry, offline, kStruckRgb);
+  if (study.nominal.flown)
+    p.addPoints("nominal swing", {units::mToYd(study.nominal.flight.carry_m)},
+                {units::mToYd(study.nominal.flight.offline_m)}, kNominalRgb);
+  if (p.series.empty()) return;  // nothing was flown: no landing to draw
+  p.writePng(path);
+}
+
+}  // namespace
+
+void writeNoisePlots(const std::string& dir, const Scenario& sc, const NoiseStudy& study) {
+  std::filesystem::create_directories(dir);
+  writeStrikePlot((std::filesystem::path(dir) / "strike_locations.png").string(), sc, study);
+  writeLandingPlot((std::filesystem::path(dir) / "landing.png").string(), study);
+}
+
+}  // namespace golfdrive::scenarios

@@ -1,0 +1,542 @@
+// The swing optimisation task (optimize_task.h): global stage, local
+// pattern search, evaluation details for the history, result files.
+#include "scenarios/tasks/optimize_task.h"
+
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "core/input_error.h"
+#include "core/units.h"
+#include "core/version.h"
+#include "optim/optim.h"
+#include "scenarios/io/results_io.h"
+
+namespace golfdrive::scenarios {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// What history.csv and the progress line need of one evaluation.
+struct Detail {
+  double cost = 0;
+  int level = 0;
+  double carry_yd = 0, offline_yd = 0, speed_mph = 0;
+};
+
+/// Details of every evaluation by its exact point, journaled to a file so
+/// a resumed run still knows the ones the optimiser's journal replays.
+class DetailStore {
+public:
+  explicit DetailStore(std::string path) : m_path(std::move(path)) {}
+
+  void load() {
+    std::ifstream in(m_path);
+    std::string line;
+    while (std::getline(in, line)) {
+      std::istringstream ss(line);
+      Detail d;
+      std::vector<double> x;
+      if (!(ss >> d.level >> d.cost >> d.carry_yd >> d.offline_yd >> d.speed_mph)) continue;
+      double v;
+      while (ss >> v) x.push_back(v);
+      m_map[x] = d;
+    }
+  }
+  void discard() { std::remove(m_path.c_str()); }
+
+  void add(const std::vector<double>& x, const Detail& d) {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_map[x] = d;
+    std::ofstream out(m_path, std::ios::app);
+    char buf[160];  // five numbers of up to 24 characters
+    std::snprintf(buf, sizeof buf, "%d %.17g %.17g %.17g %.17g", d.level, d.cost, d.carry_yd,
+                  d.offline_yd, d.speed_mph);
+    out << buf;
+    for (double v : x) {
+      std::snprintf(buf, sizeof buf, " %.17g", v);
+      out << buf;
+    }
+    out << '\n' << std::flush;
+  }
+
+  Detail find(const std::vector<double>& x) const {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    const auto it = m_map.find(x);
+    return it == m_map.end() ? Detail{} : it->second;
+  }
+
+private:
+  std::string m_path;
+  mutable std::mutex m_mutex;
+  std::map<std::vector<double>, Detail> m_map;
+};
+
+Detail detailOf(const SwingEvaluation& e) {
+  return {e.cost, int(e.level), e.carry_yd, e.offline_yd,
+          units::mpsToMph(e.struck ? e.delivery.clubhead_speed_mps : e.peak_clubhead_speed_mps)};
+}
+
+nlohmann::json stageJson(const optim::MinimizeResult& r) {
+  nlohmann::json history = nlohmann::json::array();
+  for (const auto& e : r.history) history.push_back({e.generation, e.index, e.f, e.x});
+  return {{"format", "golfdrive-optimize-stage-1"}, {"x_best", r.x_best}, {"f_best", r.f_best},
+          {"evaluations", r.evaluations}, {"cached_evaluations", r.cached_evaluations},
+          {"generations", r.generations}, {"stop_reason", r.stop_reason}, {"history", history}};
+}
+
+optim::MinimizeResult stageFromJson(const nlohmann::json& j) {
+  if (j.value("format", "") != "golfdrive-optimize-stage-1")
+    throw InputError("not a finished optimisation stage file");
+  optim::MinimizeResult r;
+  r.x_best = j["x_best"].get<std::vector<double>>();
+  r.f_best = j["f_best"];
+  r.evaluations = j["evaluations"];
+  r.cached_evaluations = j.value("cached_evaluations", 0);
+  r.generations = j["generations"];
+  r.stop_reason = j["stop_reason"];
+  for (const auto& e : j["history"])
+    r.history.push_back({e[0].get<int>(), e[1].get<int>(), e[3].get<std::vector<double>>(), e[2].get<double>()});
+  return r;
+}
+
+bool loadStage(const std::string& path, optim::MinimizeResult& r) {
+  std::ifstream in(path);
+  if (!in) return false;
+  r = stageFromJson(nlohmann::json::parse(in));
+  return true;
+}
+
+std::string historyCsv(const ScheduleSpace& space, const DetailStore& details,
+                       const std::vector<std::pair<std::string, const optim::MinimizeResult*>>& stages) {
+  std::string out = "evaluation,stage,generation,cost,level,carry_yd,offline_yd,clubhead_speed_mph";
+  for (const auto& v : space.variables()) out += "," + v.name;
+  out += "\n";
+  int n = 0;
+  char buf[64];
+  for (const auto& [stage, result] : stages) {
+    for (const auto& e : result->history) {
+      const Detail d = details.find(e.x);
+      std::snprintf(buf, sizeof buf, "%d,%s,%d,%.6f,%d,", ++n, stage.c_str(), e.generation, e.f, d.level);
+      out += buf;
+      std::snprintf(buf, sizeof buf, "%.3f,%.3f,%.3f", d.carry_yd, d.offline_yd, d.speed_mph);
+      out += buf;
+      for (double v : e.x) {
+        std::snprintf(buf, sizeof buf, ",%.6f", v);
+        out += buf;
+      }
+      out += "\n";
+    }
+  }
+  return out;
+}
+
+/// The algorithms' default populations as optim uses them: CMA-ES
+/// 4 + 3 ln n (Hansen 2016), the GA max(20, 2n).
+int defaultPopulation(const std::string& algorithm, std::size_t n) {
+  return algorithm == "cmaes" ? 4 + int(3.0 * std::log(double(n))) : std::max(20, 2 * int(n));
+}
+
+/// One global round (CMA-ES or the GA) from x0 over the whole box, or the
+/// finished round's record when resuming (round files: ROUND_stage.json
+/// when done, checkpoint_ROUND.json while running).
+optim::MinimizeResult globalRound(const optim::WorkerObjective& f, const std::vector<double>& x0,
+                                  const optim::Box& box, const OptimizeOptions& o,
+                                  unsigned long long seed, int budget, const std::string& out_dir,
+                                  const std::string& round, bool resume,
+                                  const optim::ProgressCallback& report) {
+  optim::MinimizeResult r;
+  const std::string done = out_dir + "/" + round + "_stage.json";
+  if (resume && loadStage(done, r)) return r;
+  const std::string checkpoint = out_dir + "/checkpoint_" + round + ".json";
+  const bool resume_round = resume && std::filesystem::exists(checkpoint);
+  // What the two global algorithms' options have in common: this round's
+  // population, seed, budget, threads and checkpoint.
+  const auto round_settings = [&](auto& options) {
+    options.population = o.population;
+    options.seed = seed;
+    options.max_evaluations = budget;
+    options.threads = o.threads;
+    options.checkpoint_path = checkpoint;
+    options.resume = resume_round;
+  };
+  if (o.algorithm == "cmaes") {
+    optim::CmaesOptions c;
+    round_settings(c);
+    c.initial_step = o.initial_step;
+    c.tolerance_f = 1e-3;  // yd: a generation within a thousandth of a yard has converged
+    c.tolerance_x = 1e-5;
+    r = optim::minimizeCmaes(f, x0, box, c, report);
+  } else {
+    optim::GeneticOptions g;
+    round_settings(g);
+    g.mutation_scale = o.initial_step;
+    r = optim::minimizeGenetic(f, x0, box, g, report);
+  }
+  writeFileAtomically(done, stageJson(r).dump() + "\n");
+  return r;
+}
+
+}  // namespace
+
+OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const OptimizeOptions& o,
+                                const std::string& out_dir, bool resume,
+                                const OptimizeProgressSink& progress) {
+  if (!o.continuation.empty()) return runContinuation(setup, o, out_dir, resume, progress);
+  const auto wall0 = Clock::now();
+  std::filesystem::create_directories(out_dir);
+  // The search's swings at the search accuracy; the answer is scored at
+  // the scenario's (below).
+  SwingOptimizationSetup search_setup = setup;
+  search_setup.swing.accuracy = o.searchAccuracyOr(setup.swing.accuracy);
+  SwingCost cost(search_setup, o.threads);
+  const ScheduleSpace& space = cost.space();
+  DetailStore details(out_dir + "/evaluation_details.txt");
+  if (resume) details.load();
+  else details.discard();
+
+  // The pattern search bounds each poll point by its centre's cost: a swing
+  // that goes past a range of motion (or into an intersection, or the
+  // ground) while the centre is below that level cannot move the search and
+  // is stopped there (SwingCost::evaluate, optim::BoundedObjective).
+  const optim::BoundedObjective f_bounded = [&](const std::vector<double>& x, int worker, double bound) {
+    const SwingEvaluation e = cost.evaluate(x, worker, bound);
+    details.add(x, detailOf(e));
+    return e.cost;
+  };
+  const optim::WorkerObjective f = [&](const std::vector<double>& x, int worker) {
+    return f_bounded(x, worker, std::numeric_limits<double>::infinity());
+  };
+  int evaluations_before = 0;
+  std::string stage_name;
+  const auto report = [&](const optim::MinimizeResult& so_far) {
+    if (!progress) return;
+    OptimizeProgress p;
+    p.stage = stage_name;
+    p.evaluations = evaluations_before + so_far.evaluations;
+    p.max_evaluations = o.max_evaluations;
+    p.best_cost = so_far.f_best;
+    const Detail d = details.find(so_far.x_best);
+    p.best.cost = d.cost;
+    p.best.level = CostLevel(d.level);
+    p.best.carry_yd = d.carry_yd;
+    p.best.offline_yd = d.offline_yd;
+    p.best.delivery.clubhead_speed_mps = units::mphToMps(d.speed_mph);
+    p.elapsed_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+    progress(p);
+  };
+
+  // Rounds of the global stage (optimize_task.h, OptimizeOptions::explore_share,
+  // explore_rounds and restarts): exploration rounds on the cost without the
+  // range-of-motion and intersection branches, then restarts on the
+  // thesis's cost, each from the best point so far. Only thesis-cost rounds
+  // compete for the answer.
+  std::vector<double> x_start = space.toVector(
+      setup.start, {setup.space.tee_height, setup.address.tee_height_m});
+  const int global_budget = o.local_stage ? int(o.max_evaluations * o.global_share) : o.max_evaluations;
+  // A round needs a few generations to say anything: an exploration stage
+  // below 4n evaluations is skipped, and full-cost rounds get 4n or more.
+  const int explore_raw = int(global_budget * o.explore_share);
+  const int explore_budget = explore_raw >= 4 * int(space.size()) ? explore_raw : 0;
+  std::vector<std::pair<std::string, optim::MinimizeResult>> rounds;
+  if (explore_budget > 0) {
+    SwingOptimizationSetup explore_setup = search_setup;
+    explore_setup.enforce_range_of_motion = false;
+    explore_setup.enforce_segment_intersections = false;
+    SwingCost explore_cost(explore_setup, o.threads);
+    const optim::WorkerObjective fe = [&](const std::vector<double>& x, int worker) {
+      const SwingEvaluation e = explore_cost.evaluate(x, worker);
+      details.add(x, detailOf(e));
+      return e.cost;
+    };
+    // Independent rounds from the start point, each with another seed and
+    // twice the previous population (IPOP-CMA-ES, Auger & Hansen 2005): which
+    // basin one search falls into depends on its seed, a larger population
+    // smooths the landscape; the best round's point starts the full cost.
+    const std::vector<double> x_first = x_start;
+    double f_explore = 1e300;
+    const int n_explore = std::max(1, o.explore_rounds);
+    for (int k = 0; k < n_explore; ++k) {
+      const std::string round = k == 0 ? "explore" : "explore" + std::to_string(k + 1);
+      stage_name = round;
+      OptimizeOptions ok = o;
+      ok.population = (o.population > 0 ? o.population : defaultPopulation(o.algorithm, space.size())) << k;
+      const int budget = (explore_budget - (evaluations_before)) / (n_explore - k);
+      rounds.emplace_back(round, globalRound(fe, x_first, space.box(), ok, o.seed + 100ull * k, budget,
+                                             out_dir, round, resume, report));
+      evaluations_before += rounds.back().second.evaluations;
+      const optim::MinimizeResult& r = rounds.back().second;
+      if (!r.x_best.empty() && r.f_best < f_explore) {
+        f_explore = r.f_best;
+        x_start = space.repair(r.x_best);
+      }
+    }
+  }
+  // The start point of the full-cost rounds is itself scored on the full
+  // cost (one evaluation, stage "start"), so the answer is never worse than
+  // it: a run started from an earlier run's schedule can only improve it.
+  std::vector<double> x_best = space.repair(x_start);
+  {
+    optim::MinimizeResult start;
+    const std::string done = out_dir + "/start_stage.json";
+    if (!(resume && loadStage(done, start))) {
+      start.x_best = x_best;
+      start.f_best = f(x_best, 0);
+      start.evaluations = 1;
+      start.generations = 1;
+      start.stop_reason = "start point";
+      start.history.push_back({0, 0, x_best, start.f_best});
+      writeFileAtomically(done, stageJson(start).dump() + "\n");
+    }
+    rounds.emplace_back("start", start);
+    evaluations_before += 1;
+  }
+  double f_best = rounds.back().second.f_best;
+  // As many rounds as get 4n evaluations each (at least one).
+  const int restarts = std::clamp((global_budget - evaluations_before) / (4 * int(space.size())), 1,
+                                  std::max(1, o.restarts));
+  for (int k = 0; k < restarts; ++k) {
+    const int budget = (global_budget - evaluations_before) / (restarts - k);
+    // The first round keeps the stage files of a single-round run.
+    const std::string round = k == 0 ? "global" : "global" + std::to_string(k + 1);
+    stage_name = round;
+    rounds.emplace_back(round, globalRound(f, x_best, space.box(), o, o.seed + 1000ull * k, budget,
+                                           out_dir, round, resume, report));
+    evaluations_before += rounds.back().second.evaluations;
+    if (rounds.back().second.f_best <= f_best) {
+      f_best = rounds.back().second.f_best;
+      x_best = space.repair(rounds.back().second.x_best);
+    }
+  }
+
+  // Local stage: pattern search in the thesis's box around the global best.
+  optim::MinimizeResult local;
+  if (o.local_stage && o.max_evaluations - evaluations_before > 2 * int(space.size())) {
+    const std::string local_done = out_dir + "/local_stage.json";
+    stage_name = "local";
+    if (!(resume && loadStage(local_done, local))) {
+      const std::string checkpoint = out_dir + "/checkpoint_local.json";
+      optim::PatternSearchOptions ps;
+      ps.initial_mesh = o.local_initial_mesh;
+      ps.minimum_mesh = o.local_minimum_mesh;
+      ps.max_evaluations = o.max_evaluations - evaluations_before;
+      ps.threads = o.threads;
+      ps.checkpoint_path = checkpoint;
+      ps.resume = resume && std::filesystem::exists(checkpoint);
+      local = optim::minimizePatternSearch(
+          f_bounded, x_best, space.localBox(x_best, o.local_time_halfwidth_s, o.local_ratio_halfwidth), ps,
+          report);
+      writeFileAtomically(local_done, stageJson(local).dump() + "\n");
+    }
+    if (local.f_best <= f_best) {
+      x_best = space.repair(local.x_best);
+      f_best = local.f_best;
+    }
+  }
+  rounds.emplace_back("local", local);
+
+  OptimizeOutcome out;
+  out.x_best = x_best;
+  out.schedule = space.toSchedule(x_best);
+  // The details of the best swing (a deterministic re-run), at the
+  // scenario's accuracy when the search used another.
+  out.best = search_setup.swing.accuracy == setup.swing.accuracy
+                 ? cost.evaluate(x_best, 0)
+                 : SwingCost(setup, 1).evaluate(x_best, 0);
+  out.cost = out.best.cost;
+  for (const auto& [name, r] : rounds) {
+    out.evaluations += r.evaluations;
+    if (name != "local") out.global_evaluations += r.evaluations;
+  }
+  for (const auto& [name, r] : rounds)
+    if (name.rfind("explore", 0) == 0) out.explore_evaluations += r.evaluations;
+  out.cached_evaluations = local.cached_evaluations;
+  out.global_stop = rounds.size() > 1 ? rounds[rounds.size() - 2].second.stop_reason : "";
+  out.local_stop = local.stop_reason;
+  // Evaluations to convergence: the first at which the running best (of
+  // the thesis-cost rounds) came within 1 yd of the final best.
+  {
+    double running = 1e300;
+    int n = 0;
+    for (const auto& [name, r] : rounds)
+      for (const auto& e : r.history) {
+        ++n;
+        if (name.rfind("explore", 0) == 0) continue;
+        running = std::min(running, e.f);
+        if (out.evaluations_to_within_1yd == 0 && running <= f_best + 1.0) out.evaluations_to_within_1yd = n;
+      }
+  }
+  out.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+
+  std::vector<std::pair<std::string, const optim::MinimizeResult*>> stages;
+  for (const auto& [name, r] : rounds) stages.emplace_back(name, &r);
+  writeFileAtomically(out_dir + "/history.csv", historyCsv(space, details, stages));
+  writeFileAtomically(out_dir + "/results.json", optimizeResultsJson(setup, o, out));
+  char header[512];
+  std::snprintf(header, sizeof header,
+                "Optimised activation schedule (golfdrive optimize, seed %llu, %d evaluations, "
+                "%s + %s): cost %.2f, %s,\n# clubhead %.1f mph, carry %.1f yd, offline %.1f yd.",
+                o.seed, out.evaluations, o.algorithm.c_str(),
+                o.local_stage ? "pattern search" : "no local stage", out.cost,
+                costLevelName(out.best.level), units::mpsToMph(out.best.delivery.clubhead_speed_mps),
+                out.best.carry_yd, out.best.offline_yd);
+  writeFileAtomically(out_dir + "/schedule.yaml", scheduleYaml(out.schedule, header));
+  return out;
+}
+
+std::string scheduleYaml(const golfer::ActivationSchedule& s, const std::string& header_comment) {
+  const ScheduleSpace space;
+  const std::vector<double> x = space.toVector(s);
+  std::string out;
+  std::istringstream lines(header_comment);
+  for (std::string line; std::getline(lines, line);)
+    out += (line.rfind("#", 0) == 0 ? "" : "# ") + line + "\n";
+  char buf[96];
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%s: %.6f\n", space.variables()[i].name.c_str(), x[i]);
+    out += buf;
+  }
+  return out;
+}
+
+namespace {
+
+/// The integrator accuracy the answer was searched at: a continuation's
+/// last step's, else the run's (0 in the options: the scenario's).
+double searchAccuracy(const SwingOptimizationSetup& setup, const OptimizeOptions& o) {
+  const SearchOptions& searched =
+      o.continuation.empty() ? static_cast<const SearchOptions&>(o) : o.continuation.back();
+  return searched.searchAccuracyOr(setup.swing.accuracy);
+}
+
+}  // namespace
+
+std::string optimizeResultsJson(const SwingOptimizationSetup& setup, const OptimizeOptions& o,
+                                const OptimizeOutcome& out) {
+  const SwingEvaluation& b = out.best;
+  nlohmann::json j;
+  j["golfdrive_version"] = versionString();
+  j["task"] = "optimize";
+  j["seed"] = o.seed;
+  j["threads"] = o.threads;
+  j["algorithm"] = o.algorithm + (o.local_stage ? "+pattern_search" : "");
+  j["swing_integrator"] = {{"method", setup.swing.integrator}, {"accuracy", setup.swing.accuracy},
+                           {"loop_tolerance_m", setup.swing.constraint_tolerance},
+                           {"search_accuracy", searchAccuracy(setup, o)}};
+  j["cost"] = out.cost;
+  j["cost_level"] = costLevelName(b.level);
+  // false only for the diagnostic --ignore-range-of-motion (not the thesis's cost).
+  j["range_of_motion_enforced"] = setup.enforce_range_of_motion;
+  j["segment_intersections_enforced"] = setup.enforce_segment_intersections;
+  j["follow_through_checked"] = setup.check_follow_through;
+  j["feasible"] = b.level == CostLevel::Feasible;
+  j["evaluations"] = out.evaluations;
+  j["global_evaluations"] = out.global_evaluations;
+  j["explore_share"] = o.explore_share;
+  j["explore_evaluations"] = out.explore_evaluations;
+  j["cached_evaluations"] = out.cached_evaluations;
+  j["restarts"] = o.restarts;
+  j["explore_rounds"] = o.explore_rounds;
+  j["evaluations_to_within_1yd"] = out.evaluations_to_within_1yd;
+  j["global_stop_reason"] = out.global_stop;
+  j["local_stop_reason"] = out.local_stop;
+  const DeliveryNumbers& d = b.delivery;
+  j["clubhead_speed_mph"] = units::mpsToMph(d.clubhead_speed_mps);
+  j["attack_angle_deg"] = units::radToDeg(d.attack_angle_rad);
+  j["club_path_deg"] = units::radToDeg(d.path_rad);
+  j["face_angle_deg"] = units::radToDeg(d.face_angle_rad);
+  j["dynamic_loft_deg"] = units::radToDeg(d.dynamic_loft_rad);
+  j["toe_mm"] = units::mToMm(b.impact.toe_m);
+  j["up_mm"] = units::mToMm(b.impact.up_m);
+  addLaunchKeys(j, b.impact.launch);
+  addFlightKeys(j, b.flight);
+  j["smash_factor"] = d.clubhead_speed_mps > 0 ? b.impact.launch.ball_speed_mps / d.clubhead_speed_mps : 0.0;
+  j["impact_time_s"] = b.impact_time_s;
+  j["ball_position_m"] = {b.p_GBallCentre_m.x, b.p_GBallCentre_m.y, b.p_GBallCentre_m.z};
+  j["tee_height_in"] = units::mToIn(b.tee_height_m);
+  j["peak_clubhead_speed_mph"] = units::mpsToMph(b.peak_clubhead_speed_mps);
+  j["max_constraint_error_m"] = b.max_loop_error_m;
+  j["simulated_time_s"] = b.simulated_time_s;
+  j["wall_time_s"] = out.wall_s;
+  j["best_swing_wall_s"] = b.wall_s;
+  nlohmann::json feas;
+  nlohmann::json rom = nlohmann::json::object();
+  for (int c = 0; c < golfer::kNumCoords; ++c)
+    if (b.rom_excess[std::size_t(c)] > 0)
+      rom[std::string(golfer::jointTable()[std::size_t(c)].name) + "_" +
+          golfer::jointTable()[std::size_t(c)].unit] = b.rom_excess[std::size_t(c)];
+  feas["rom_excess"] = rom;
+  feas["intersecting_pairs"] = b.intersecting_pairs;
+  feas["intersection_time_s"] = b.intersection_time_s;
+  feas["max_ground_penetration_m"] = b.max_ground_penetration_m;
+  feas["min_window_distance_m"] = b.min_window_distance_m;
+  feas["window_points"] = b.window_points;
+  j["feasibility"] = feas;
+  nlohmann::json sched;
+  const ScheduleSpace space;
+  const auto x = space.toVector(out.schedule);
+  for (std::size_t i = 0; i < x.size(); ++i) sched[space.variables()[i].name] = x[i];
+  j["schedule"] = sched;
+  if (!out.steps.empty()) {
+    nlohmann::json steps = nlohmann::json::array();
+    for (std::size_t i = 0; i < out.steps.size(); ++i) {
+      const OptimizeOutcome::Step& st = out.steps[i];
+      const ContinuationStep& c = o.continuation.at(i);  // the options the step ran with
+      steps.push_back({{"shoulder_total_Nm", st.shoulder_total_torque_Nm},
+                       {"share", c.share},
+                       {"global_share", c.global_share},
+                       {"initial_step", c.initial_step},
+                       {"explore_share", c.explore_share},
+                       {"restarts", c.restarts},
+                       {"search_accuracy", c.searchAccuracyOr(setup.swing.accuracy)},
+                       {"evaluations", st.evaluations},
+                       {"cached_evaluations", st.cached_evaluations},
+                       {"wall_time_s", st.wall_s},
+                       {"cost", st.cost},
+                       {"cost_level", costLevelName(st.best.level)},
+                       {"clubhead_speed_mph", units::mpsToMph(st.best.delivery.clubhead_speed_mps)},
+                       {"carry_yd", st.best.carry_yd},
+                       {"offline_yd", st.best.offline_yd}});
+    }
+    j["continuation"] = steps;
+  }
+  return j.dump(2) + "\n";
+}
+
+OptimizeProgressSink consoleProgress() {
+  const bool tty = isatty(fileno(stdout)) != 0;
+  auto last_log = std::make_shared<int>(0);
+  return [tty, last_log](const OptimizeProgress& p) {
+    const double frac = p.max_evaluations > 0 ? double(p.evaluations) / p.max_evaluations : 0.0;
+    const double eta = frac > 0 ? p.elapsed_s * (1.0 - frac) / frac : 0.0;
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "%-6s %6d/%d evals  best %9.2f (%s)  carry %5.1f yd  offline %5.1f yd  "
+                  "clubhead %5.1f mph  %4.0f s  ETA %4.0f s",
+                  p.stage.c_str(), p.evaluations, p.max_evaluations, p.best_cost,
+                  costLevelName(p.best.level), p.best.carry_yd, p.best.offline_yd,
+                  units::mpsToMph(p.best.delivery.clubhead_speed_mps), p.elapsed_s, eta);
+    if (tty) {
+      const int width = 20, filled = int(frac * width + 0.5);
+      std::printf("\r[%s%s] %s", std::string(std::size_t(std::min(filled, width)), '#').c_str(),
+                  std::string(std::size_t(width - std::min(filled, width)), '.').c_str(), line);
+      std::fflush(stdout);
+    } else if (p.evaluations - *last_log >= 200 || p.evaluations >= p.max_evaluations) {
+      *last_log = p.evaluations;
+      std::printf("%s\n", line);
+      std::fflush(stdout);
+    }
+  };
+}
+
+}  // namespace golfdrive::scenarios

@@ -1,0 +1,253 @@
+// `golfdrive run` for a simulate scenario: the drive, then its files --
+// results.json (conventions.md keys), swing.csv, flight.csv, the replay
+// and the plots -- and the summary a club fitter reads.
+#include "scenarios/tasks/simulate_task.h"
+
+#include <Simbody.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "core/units.h"
+#include "scenarios/io/drive_plots.h"
+#include "scenarios/replay/capture.h"
+#include "scenarios/replay/golfer_decorations.h"
+#include "scenarios/io/results_io.h"
+
+namespace golfdrive::scenarios {
+namespace {
+
+using nlohmann::json;
+
+// Club, tee, ball and (after impact) the ball's whole flight path; the
+// renderer draws the ground.
+std::vector<SimTK::DecorativeGeometry> sceneGeometry(const DriveSetup& d, const DriveRig& rig,
+                                                     const golfer::GolferSystem& golfer,
+                                                     const SimTK::State& state, const Vec3& p_GBall,
+                                                     const ballflight::FlightResult* flight) {
+  std::vector<SimTK::DecorativeGeometry> g = clubReplayGeometry(golfer, state);
+  const double tee_top_m = d.tee.ballBottomHeight_m();
+  const Vec3 p_tee = rig.p_GBallCentre_m;
+  g.push_back(SimTK::DecorativeCylinder(0.003, 0.5 * tee_top_m)
+                  .setTransform(SimTK::Vec3(p_tee.x, 0.5 * tee_top_m, p_tee.z))
+                  .setColor(SimTK::Vec3(0.9, 0.75, 0.4)));
+  g.push_back(SimTK::DecorativeSphere(d.flight.ball.radius_m())
+                  .setTransform(shaft::toSimTK(p_GBall))
+                  .setColor(SimTK::Vec3(1, 1, 1))
+                  .setResolution(2));
+  if (flight) {
+    const auto& path = flight->trajectory;
+    const size_t step = std::max<size_t>(1, path.size() / 60);
+    for (size_t i = step; i < path.size(); i += step)
+      g.push_back(SimTK::DecorativeLine(shaft::toSimTK(path[i - step].position_m_InG),
+                                        shaft::toSimTK(path[i].position_m_InG))
+                      .setColor(SimTK::Vec3(1, 0.85, 0.1))
+                      .setLineThickness(2));
+  }
+  return g;
+}
+
+json nullable(bool valid, double v) { return valid && std::isfinite(v) ? json(v) : json(nullptr); }
+
+std::string strikeName(const DriveResult& r) {
+  if (r.impact_found) return r.strike_on_face ? "face" : "off_face";
+  return "missed";
+}
+
+json feasibilityJson(const golfer::FeasibilityReport& f) {
+  json rom = json::object();
+  for (int c = 0; c < golfer::kNumCoords; ++c) {
+    const auto& info = golfer::jointTable()[c];
+    rom[std::string(info.name) + "_" + info.unit] = f.rom_excess[c];
+  }
+  return {{"feasible", f.feasible()},
+          {"range_of_motion_excess", rom},
+          {"joints_beyond_range", f.joints_beyond_rom},
+          {"segment_intersections", f.segment_intersections},
+          {"intersection_time_s", f.intersection_time_s},
+          {"intersecting_pairs", f.intersecting_pairs},
+          {"max_ground_penetration_mm", units::mToMm(f.max_ground_penetration_m)},
+          {"ground_allowance_mm", units::mToMm(f.ground_allowance_m)},
+          {"ground_contact", f.ground_contact},
+          {"min_ball_window_distance_mm", units::mToMm(f.min_window_distance_m)},
+          {"checks_ended_s", f.checks_ended_s}};
+}
+
+json scheduleJson(const golfer::ActivationSchedule& s, const std::string& provenance) {
+  json j = {{"pelvis_bs_off_s", s.pelvis_bs_off_s},     {"pelvis_ds_off_s", s.pelvis_ds_off_s},
+            {"torso_bs_off_s", s.torso_bs_off_s},       {"torso_ds_off_s", s.torso_ds_off_s},
+            {"shoulder_bs_off_s", s.shoulder_bs_off_s}, {"shoulder_ds_on_s", s.shoulder_ds_on_s},
+            {"shoulder_ds_off_s", s.shoulder_ds_off_s}, {"elbow_bs_on_s", s.elbow_bs_on_s},
+            {"elbow_bs_off_s", s.elbow_bs_off_s},       {"elbow_ds_on_s", s.elbow_ds_on_s},
+            {"elbow_ds_off_s", s.elbow_ds_off_s},       {"forearm_bs_on_s", s.forearm_bs_on_s},
+            {"forearm_bs_off_s", s.forearm_bs_off_s},   {"forearm_ds_on_s", s.forearm_ds_on_s},
+            {"forearm_ds_off_s", s.forearm_ds_off_s},   {"wrist_bs_on_s", s.wrist_bs_on_s},
+            {"wrist_bs_off_s", s.wrist_bs_off_s},       {"wrist_ds_on_s", s.wrist_ds_on_s},
+            {"wrist_ds_off_s", s.wrist_ds_off_s},       {"lead_ratio_bs", s.lead_ratio_bs},
+            {"lead_ratio_ds", s.lead_ratio_ds},         {"trail_ratio_bs", s.trail_ratio_bs},
+            {"trail_ratio_ds", s.trail_ratio_ds},       {"pelvis_mfg_on_s", s.pelvis_mfg_on_s},
+            {"pelvis_mfg_off_s", s.pelvis_mfg_off_s}};
+  j["provenance"] = provenance;
+  return j;
+}
+
+}  // namespace
+
+json driveKeyNumbers(const DriveResult& r) {
+  const bool hit = r.impact_found, flown = r.flown;
+  const auto& l = r.impact.launch;
+  return {{"clubhead_speed_mph", nullable(hit, units::mpsToMph(r.delivery.clubhead_speed_mps))},
+          {"attack_angle_deg", nullable(hit, units::radToDeg(r.delivery.attack_angle_rad))},
+          {"club_path_deg", nullable(hit, units::radToDeg(r.delivery.club_path_rad))},
+          {"face_angle_deg", nullable(hit, units::radToDeg(r.delivery.face_angle_rad))},
+          {"dynamic_loft_deg", nullable(hit, units::radToDeg(r.delivery.dynamic_loft_rad))},
+          {"toe_mm", nullable(hit, units::mToMm(r.impact.toe_m))},
+          {"up_mm", nullable(hit, units::mToMm(r.impact.up_m))},
+          {"ball_speed_mph", nullable(flown, units::mpsToMph(l.ball_speed_mps))},
+          {"launch_angle_deg", nullable(flown, units::radToDeg(l.launch_angle_rad))},
+          {"launch_direction_deg", nullable(flown, units::radToDeg(l.launch_direction_rad))},
+          {"backspin_rpm", nullable(flown, units::radpsToRpm(l.backspin_radps))},
+          {"sidespin_rpm", nullable(flown, units::radpsToRpm(l.sidespin_radps))},
+          {"carry_yd", nullable(flown, units::mToYd(r.flight.carry_m))},
+          {"offline_yd", nullable(flown, units::mToYd(r.flight.offline_m))},
+          {"apex_yd", nullable(flown, units::mToYd(r.flight.apex_m))}};
+}
+
+json driveResultsJson(const Scenario& s, const DriveRig& rig, const DriveResult& r) {
+  const DriveSetup& d = s.drive;
+  json j = resultsHeader(s);
+  j["swing_integrator"] = {{"method", d.swing.integrator},
+                           {"accuracy", d.swing.accuracy},
+                           {"loop_tolerance_m", d.swing.constraint_tolerance},
+                           {"impact_event_window_s", 1e-6}};
+  j["strike"] = strikeName(r);
+  j.update(driveKeyNumbers(r));
+  if (r.flown) {
+    addLaunchKeys(j, r.impact.launch);  // the same values, plus spin axis and landing
+    addFlightKeys(j, r.flight);
+    j["smash_factor"] = r.impact.launch.ball_speed_mps / r.delivery.clubhead_speed_mps;
+  }
+  j["max_constraint_error_m"] = r.swing.max_loop_error_m;
+  j["simulated_time_s"] = r.simulated_time_s;
+  j["wall_time_s"] = r.wall_s;
+  j["impact"] = {{"time_s", nullable(r.impact_found, r.impact_time_s)},
+                 {"witness_gap_mm", units::mToMm(r.impact_gap_m)},
+                 {"model", d.impact_model},
+                 {"sliding", r.impact.sliding},
+                 {"cor", r.impact.cor},
+                 {"effective_head_mass_g", units::kgToG(r.impact.effective_head_mass_kg)},
+                 {"shaft_lead_mm", units::mToMm(r.shaft_at_impact.lead_m)},
+                 {"shaft_toe_down_mm", units::mToMm(r.shaft_at_impact.toe_down_m)},
+                 {"shaft_twist_deg", units::radToDeg(r.shaft_at_impact.twist_rad)}};
+  j["feasibility"] = feasibilityJson(r.feasibility);
+  j["shaft"] = {{"within_valid_range", r.shaft_range.within_valid_range},
+                {"max_tip_deflection_mm", units::mToMm(r.shaft_range.tip_deflection_m)},
+                {"max_bending_slope_deg", units::radToDeg(r.shaft_range.bending_slope_rad)}};
+  j["ball_centre_m"] = {rig.p_GBallCentre_m.x, rig.p_GBallCentre_m.y, rig.p_GBallCentre_m.z};
+  j["tee_length_in"] = units::mToIn(d.tee.length_m);
+  j["club"] = {{"name", d.club_name}, {"model", d.club_model},
+               {"length_in", units::mToIn(d.club.length_m)}};
+  j["address"] = {{"converged", rig.pose.converged}, {"iterations", rig.pose.iterations},
+                  {"closure_error_m", rig.pose.closure_error_m},
+                  {"solve_time_s", rig.pose.solve_time_s}};
+  j["swing"] = {{"integrator_steps", r.swing.steps},
+                {"rejected_steps", r.swing.rejected_steps},
+                {"peak_clubhead_speed_mph", units::mpsToMph(r.swing.peak_clubhead_speed_mps)},
+                {"power_balance_relative_error", r.swing.powerBalanceError()},
+                {"cpu_s", r.swing.cpu_s}};
+  j["schedule"] = scheduleJson(d.schedule, d.schedule_provenance);
+  return j;
+}
+
+void printDriveSummary(std::ostream& out, const DriveResult& r) {
+  char buf[320];
+  if (!r.impact_found) {
+    std::snprintf(buf, sizeof buf,
+                  "Strike   none: the clubface never reached the ball (closest approach of the "
+                  "ball window %.0f mm); nothing flown\n",
+                  units::mToMm(r.feasibility.min_window_distance_m));
+    out << buf;
+    return;
+  }
+  const DeliveryReport& d = r.delivery;
+  std::snprintf(buf, sizeof buf,
+                "Delivery %.1f mph at %.3f s; attack %+.1f deg, path %+.1f deg, face %+.1f deg, "
+                "dynamic loft %.1f deg\n",
+                units::mpsToMph(d.clubhead_speed_mps), r.impact_time_s,
+                units::radToDeg(d.attack_angle_rad), units::radToDeg(d.club_path_rad),
+                units::radToDeg(d.face_angle_rad), units::radToDeg(d.dynamic_loft_rad));
+  out << buf;
+  std::snprintf(buf, sizeof buf, "Strike   %.1f mm %s, %.1f mm %s of the face centre%s\n",
+                std::fabs(units::mToMm(r.impact.toe_m)), r.impact.toe_m >= 0 ? "toward the toe" : "toward the heel",
+                std::fabs(units::mToMm(r.impact.up_m)), r.impact.up_m >= 0 ? "high" : "low",
+                r.strike_on_face ? "" : " -- OFF THE FACE, nothing flown");
+  out << buf;
+  if (!r.flown) return;
+  printLaunchSummary(out, r.impact.launch);
+  printFlightSummary(out, r.flight);
+  std::snprintf(buf, sizeof buf, "Smash    %.2f (ball speed / clubhead speed)\n",
+                r.impact.launch.ball_speed_mps / d.clubhead_speed_mps);
+  out << buf;
+}
+
+DriveResult runDriveScenario(const Scenario& s, const std::string& out_dir) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const DriveSetup& d = s.drive;
+  const DriveRig rig = prepareDrive(d);
+  ReplayRecorder recorder;
+  DriveObservers observers;
+  if (d.outputs.replay)
+    observers.on_swing_sample = [&](const golfer::GolferSystem& g, const SimTK::State& st,
+                                    const Vec3& p_GBall, const ballflight::FlightResult* flight) {
+      recorder.addFrame(g.system(), st, sceneGeometry(d, rig, g, st, p_GBall, flight));
+    };
+  DriveResult r = simulateDrive(d, rig, observers);
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+
+  namespace fs = std::filesystem;
+  fs::create_directories(out_dir);
+  const auto path = [&](const char* name) { return (fs::path(out_dir) / name).string(); };
+  writeFileAtomically(path("results.json"), driveResultsJson(s, rig, r).dump(2) + "\n");
+  if (d.outputs.swing_csv) writeFileAtomically(path("swing.csv"), swingCsv(r.swing));
+  if (d.outputs.flight_csv && r.flown) writeFileAtomically(path("flight.csv"), trajectoryCsv(r.flight.trajectory));
+  if (d.outputs.replay) {
+    if (r.impact_found) recorder.setEventTime(r.impact_time_s);
+    recorder.write(path(kReplayFileName));
+  }
+  if (d.outputs.plots)
+    writeDrivePlots(path("plots"), r.swing.columns, r.swing.rows, r.flight.trajectory,
+                    r.impact_found ? r.impact_time_s : std::nan(""));
+  printDriveSummary(std::cout, r);
+  if (!r.shaft_range.within_valid_range)
+    std::cout << "Warning  the shaft left the modal element's valid range (tip slope up to "
+              << units::radToDeg(r.shaft_range.bending_slope_rad) << " deg, deflection up to "
+              << units::mToMm(r.shaft_range.tip_deflection_m)
+              << " mm): its deflections are outside the linear shapes' accuracy\n";
+  std::cout << "Run      " << r.swing.steps << " swing steps, loop error "
+            << r.swing.max_loop_error_m << " m, " << r.wall_s << " s wall\nResults  " << out_dir
+            << "/ (results.json" << (d.outputs.swing_csv ? ", swing.csv" : "")
+            << (d.outputs.flight_csv && r.flown ? ", flight.csv" : "")
+            << (d.outputs.replay ? ", replay.gdr" : "") << (d.outputs.plots ? ", plots/" : "")
+            << ")\n";
+  return r;
+}
+
+std::string swingCsv(const golfer::SwingResult& r) {
+  std::string out;
+  for (size_t i = 0; i < r.columns.size(); ++i) out += (i ? "," : "") + r.columns[i];
+  out += "\n";
+  char buf[32];
+  for (const auto& row : r.rows) {
+    for (size_t i = 0; i < row.size(); ++i) {
+      std::snprintf(buf, sizeof buf, "%s%.9g", i ? "," : "", row[i]);
+      out += buf;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace golfdrive::scenarios

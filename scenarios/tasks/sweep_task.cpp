@@ -1,0 +1,266 @@
+// The sweep task (sweep_task.h): the variants' runs with their resume
+// records, and the comparison with the thesis's numbers.
+#include "scenarios/tasks/sweep_task.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <utility>
+
+#include "core/input_error.h"
+#include "core/text_file.h"
+#include "core/units.h"
+#include "core/version.h"
+#include "scenarios/config/drive_config.h"
+#include "scenarios/config/sweep_variant.h"
+#include "scenarios/tasks/simulate_task.h"
+#include "scenarios/config/flight_config.h"
+#include "scenarios/io/results_io.h"
+#include "scenarios/config/yaml_reader.h"
+
+namespace golfdrive::scenarios {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// ---- Running ---------------------------------------------------------------
+
+namespace {
+
+constexpr const char* kRecordFile = "sweep_variant.json";
+constexpr const char* kRecordFormat = "golfdrive-sweep-variant-1";
+
+struct PreparedVariant {
+  std::string dir, text, sha256;
+  Scenario scenario;
+};
+
+std::optional<double> numberAt(const json& j, const std::string& key) {
+  if (j.contains(key) && j[key].is_number()) return j[key].get<double>();
+  return std::nullopt;
+}
+
+std::optional<double> elementAt(const json& j, const std::string& key, std::size_t i) {
+  if (j.contains(key) && j[key].is_array() && j[key].size() > i && j[key][i].is_number())
+    return j[key][i].get<double>();
+  return std::nullopt;
+}
+
+// The key numbers of a variant's results.json, which a simulate run
+// (drive_report.h) and an optimize run (optimize_task.h) both write.
+std::vector<std::optional<double>> keyNumbersOf(const std::string& results_path) {
+  std::ifstream in(results_path);
+  const json j = json::parse(in);
+  // An optimisation whose best swing struck nothing writes zeros for the
+  // strike's numbers (a real strike never has a clubhead speed of exactly
+  // 0): they are left empty, as a simulate run's nulls are.
+  const bool unstruck_optimum = j.value("task", "") == "optimize" && numberAt(j, "clubhead_speed_mph") == 0.0;
+  std::vector<std::optional<double>> values;
+  for (const auto& key : sweepKeyNames()) {
+    if (unstruck_optimum && key != "tee_length_in" && key != "cost" && key != "evaluations") {
+      values.push_back(std::nullopt);
+    } else if (key == "tee_length_in") {
+      // An optimisation reports the ball's bottom above the ground.
+      const auto height_in = numberAt(j, "tee_height_in");
+      values.push_back(j.contains("tee_length_in") ? numberAt(j, key)
+                       : height_in ? std::optional<double>(*height_in + units::mToIn(kTeeInGround_m))
+                                   : std::nullopt);
+    } else if (key == "ball_x_m" || key == "ball_z_m") {
+      const std::size_t axis = key == "ball_x_m" ? 0 : 2;
+      const auto simulate = elementAt(j, "ball_centre_m", axis);
+      values.push_back(simulate ? simulate : elementAt(j, "ball_position_m", axis));
+    } else {
+      values.push_back(numberAt(j, key));
+    }
+  }
+  return values;
+}
+
+std::optional<json> readRecord(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return std::nullopt;
+  json j = json::parse(in, nullptr, false);
+  if (j.is_discarded() || j.value("format", "") != kRecordFormat) return std::nullopt;
+  return j;
+}
+
+void writeRecord(const std::string& path, const SweepScenario& sweep, const std::string& variant,
+                 const std::string& sha256, bool finished) {
+  const json j = {{"format", kRecordFormat},
+                  {"golfdrive_version", versionString()},
+                  {"sweep", {{"file", sweep.source_name}, {"sha256", sweep.sha256}, {"name", sweep.name}}},
+                  {"variant", variant},
+                  {"variant_sha256", sha256},
+                  {"finished", finished}};
+  writeFileAtomically(path, j.dump(2) + "\n");
+}
+
+// Without --resume a folder that holds a sweep's results is left alone: a
+// variant may stand for twenty minutes of optimisation.
+void refuseExistingResults(const SweepScenario& sweep, const std::string& out_dir) {
+  std::vector<std::string> found;
+  if (fs::exists(fs::path(out_dir) / "comparison.csv")) found.push_back((fs::path(out_dir) / "comparison.csv").string());
+  for (const auto& v : sweep.variants)
+    for (const char* name : {"results.json", kRecordFile})
+      if (fs::exists(fs::path(out_dir) / v.name / name)) found.push_back((fs::path(out_dir) / v.name / name).string());
+  if (!found.empty())
+    throw InputError("--out " + out_dir + ": already holds a sweep's results (" + found.front() +
+                     "); pass --resume to continue that sweep, or choose another --out");
+}
+
+SweepRow runVariant(const SweepScenario& sweep, const SweepVariant& v, const PreparedVariant& p,
+                    const SweepRunOptions& options) {
+  const std::string record_path = (fs::path(p.dir) / kRecordFile).string();
+  const std::string results_path = (fs::path(p.dir) / "results.json").string();
+  const std::optional<json> record = readRecord(record_path);
+  const bool same_text = record && record->value("variant_sha256", "") == p.sha256;
+  if (options.resume && record && !same_text)
+    throw InputError(p.dir + ": was run for another text of variant '" + v.name + "' (" + sweep.source_name +
+                     ", its base or --max-evals changed since); remove that folder or choose another --out");
+  SweepRow row{v.name, {}, false};
+  if (options.resume && same_text && record->value("finished", false) && fs::exists(results_path)) {
+    row.values = keyNumbersOf(results_path);
+    row.reused = true;
+    if (options.log) *options.log << "sweep: variant " << v.name << ": finished before, kept " << p.dir << "/\n";
+    return row;
+  }
+  fs::create_directories(p.dir);
+  writeFileAtomically((fs::path(p.dir) / "scenario.yaml").string(), p.text);
+  writeRecord(record_path, sweep, v.name, p.sha256, false);
+  if (options.log) *options.log << "sweep: variant " << v.name << " (" << p.scenario.task << ") -> " << p.dir << "/\n";
+  if (p.scenario.task == "optimize") {
+    OptimizeOptions o = p.scenario.optimize;
+    if (options.threads > 0) o.threads = options.threads;
+    // Checkpoints in the folder belong to this text when the record says so.
+    runOptimization(optimizationSetup(p.scenario), o, p.dir, options.resume && same_text, options.progress);
+  } else {
+    runDriveScenario(p.scenario, p.dir);
+  }
+  writeRecord(record_path, sweep, v.name, p.sha256, true);
+  row.values = keyNumbersOf(results_path);
+  return row;
+}
+
+}  // namespace
+
+std::vector<SweepRow> runSweep(const SweepScenario& sweep, const std::string& out_dir,
+                               const SweepRunOptions& options) {
+  // Every variant is built and checked first: a bad one stops the sweep
+  // before any run starts.
+  std::vector<PreparedVariant> prepared;
+  for (std::size_t i = 0; i < sweep.variants.size(); ++i) {
+    PreparedVariant p;
+    p.dir = (fs::path(out_dir) / sweep.variants[i].name).string();
+    p.text = variantScenarioText(sweep, i, options.max_evaluations);
+    p.sha256 = sha256Hex(p.text);
+    p.scenario = parseVariantScenario(sweep, i, p.text, (fs::path(p.dir) / "scenario.yaml").string());
+    prepared.push_back(std::move(p));
+  }
+  if (!options.resume) refuseExistingResults(sweep, out_dir);
+  std::vector<SweepRow> rows;
+  for (std::size_t i = 0; i < sweep.variants.size(); ++i)
+    rows.push_back(runVariant(sweep, sweep.variants[i], prepared[i], options));
+
+  fs::create_directories(out_dir);
+  writeFileAtomically((fs::path(out_dir) / "comparison.csv").string(), comparisonCsv(sweep, rows));
+  const std::string table = comparisonMarkdown(sweep, rows);
+  writeFileAtomically((fs::path(out_dir) / "comparison.md").string(), table);
+  if (options.log) *options.log << "\n" << table << "\nsweep: wrote " << out_dir << "/comparison.csv, comparison.md\n";
+  return rows;
+}
+
+// ---- Comparison files ------------------------------------------------------
+
+namespace {
+
+std::optional<double> thesisValue(const SweepVariant& v, const std::string& key) {
+  for (const auto& [k, value] : v.thesis)
+    if (k == key) return value;
+  return std::nullopt;
+}
+
+bool anyThesis(const SweepScenario& sweep, const std::string& key) {
+  return std::any_of(sweep.variants.begin(), sweep.variants.end(),
+                     [&](const SweepVariant& v) { return thesisValue(v, key).has_value(); });
+}
+
+std::string csvCell(const std::optional<double>& v) {
+  if (!v) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", *v);
+  return buf;
+}
+
+// The thesis's tables give one decimal for speeds and angles, whole rpm and
+// yards, and (Table 5.9) millimetres and tenths of an inch.
+int decimalsOf(const std::string& key) {
+  if (key == "backspin_rpm" || key == "sidespin_rpm" || key == "evaluations") return 0;
+  if (key == "ball_x_m" || key == "ball_z_m") return 3;
+  if (key == "cost") return 2;
+  return 1;
+}
+
+std::string tableCell(const std::optional<double>& v, int decimals, bool signed_value = false) {
+  if (!v) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, signed_value ? "%+.*f" : "%.*f", decimals, *v);
+  return buf;
+}
+
+}  // namespace
+
+std::string comparisonCsv(const SweepScenario& sweep, const std::vector<SweepRow>& rows) {
+  const auto& keys = sweepKeyNames();
+  std::string out = "variant";
+  for (const auto& k : keys) out += "," + k;
+  for (const auto& k : keys)
+    if (anyThesis(sweep, k)) out += ",thesis_" + k;
+  out += "\n";
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    out += rows[r].variant;
+    for (const auto& v : rows[r].values) out += "," + csvCell(v);
+    for (const auto& k : keys)
+      if (anyThesis(sweep, k)) out += "," + csvCell(thesisValue(sweep.variants.at(r), k));
+    out += "\n";
+  }
+  return out;
+}
+
+std::string comparisonMarkdown(const SweepScenario& sweep, const std::vector<SweepRow>& rows) {
+  const auto& keys = sweepKeyNames();
+  std::string out = "# Sweep " + sweep.name + "\n\n";
+  if (!sweep.description.empty()) out += sweep.description + "\n\n";
+  out += "Base scenario: " + sweep.base_path + ".";
+  if (!sweep.thesis_source.empty()) out += " Thesis numbers: " + sweep.thesis_source + ".";
+  out += " Δ = ours − thesis. Signs as in conventions.md: + right (the thesis's R), − left (its L).\n\n";
+  out += "| key |";
+  std::string rule = "|---|";
+  for (const auto& row : rows) {
+    out += " " + row.variant + " | thesis | Δ |";
+    rule += "---:|---:|---:|";
+  }
+  out += "\n" + rule + "\n";
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    const bool any = anyThesis(sweep, keys[k]) ||
+                     std::any_of(rows.begin(), rows.end(), [&](const SweepRow& r) { return r.values.at(k).has_value(); });
+    if (!any) continue;
+    const int d = decimalsOf(keys[k]);
+    out += "| " + keys[k] + " |";
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      const std::optional<double> ours = rows[r].values.at(k);
+      const std::optional<double> thesis = thesisValue(sweep.variants.at(r), keys[k]);
+      const std::optional<double> diff = ours && thesis ? std::optional<double>(*ours - *thesis) : std::nullopt;
+      out += " " + tableCell(ours, d) + " | " + tableCell(thesis, d) + " | " + tableCell(diff, d, true) + " |";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace golfdrive::scenarios
