@@ -10,8 +10,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "../replay/png_read.h"
-#include "../scenarios/cli_test_util.h"
+#include "../common/png_read.h"
+#include "../common/cli_test_util.h"
 
 namespace golfdrive {
 namespace {

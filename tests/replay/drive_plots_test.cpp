@@ -10,7 +10,7 @@
 #include "golfer/golfer.h"
 #include "scenarios/io/drive_plots.h"
 #include "shaft/shaft.h"
-#include "tests/replay/png_read.h"
+#include "../common/png_read.h"
 
 namespace golfdrive::scenarios {
 namespace {

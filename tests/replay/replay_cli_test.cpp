@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "scenarios/replay/replay.h"
-#include "tests/scenarios/cli_test_util.h"
+#include "../common/cli_test_util.h"
 
 namespace golfdrive::scenarios {
 namespace {

@@ -19,7 +19,7 @@
 #include "scenarios/replay/golfer_decorations.h"
 #include "scenarios/replay/render.h"
 #include "shaft/shaft.h"
-#include "tests/replay/png_read.h"
+#include "../common/png_read.h"
 
 namespace golfdrive::scenarios {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "../scenarios/cli_test_util.h"
+#include "../common/cli_test_util.h"
 #include "core/input_error.h"
 #include "core/units.h"
 #include "impact/impact.h"

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "../scenarios/cli_test_util.h"
+#include "../common/cli_test_util.h"
 #include "core/input_error.h"
 #include "scenarios/config/golfer_config.h"
 

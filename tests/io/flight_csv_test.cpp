@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "cli_test_util.h"
+#include "../common/cli_test_util.h"
 #include "core/input_error.h"
 #include "scenarios/io/shot_csv.h"
 
