@@ -132,12 +132,39 @@ ClubGeometry RigidClub::geometry() const {
   return g;
 }
 
-std::vector<std::string> clubModelNames() { return {"rigid", "flexible"}; }
+// The registry of club models by name: adding a variant is adding an entry
+// here; a scenario's club.model picks it, and nothing else names them.
+namespace {
+
+struct NamedClubModel {
+  const char* name;
+  std::unique_ptr<ClubModel> (*make)(const ClubDescription&);
+};
+
+const std::vector<NamedClubModel>& clubModelRegistry() {
+  static const std::vector<NamedClubModel> models = {
+      // Thesis Sec. 3.1: the club as one rigid body (the golfer's own tests).
+      {"rigid", [](const ClubDescription& d) -> std::unique_ptr<ClubModel> { return std::make_unique<RigidClub>(d); }},
+      // Thesis Sec. 3.2: the shaft as a modal element (flexible_club.cpp).
+      {"flexible", [](const ClubDescription& d) -> std::unique_ptr<ClubModel> { return std::make_unique<FlexibleClub>(d); }},
+  };
+  return models;
+}
+
+}  // namespace
+
+std::vector<std::string> clubModelNames() {
+  std::vector<std::string> names;
+  for (const auto& m : clubModelRegistry()) names.emplace_back(m.name);
+  return names;
+}
 
 std::unique_ptr<ClubModel> makeClubModel(const std::string& name, const ClubDescription& d) {
-  if (name == "rigid") return std::make_unique<RigidClub>(d);
-  if (name == "flexible") return std::make_unique<FlexibleClub>(d);
-  throw InputError("club model '" + name + "' is unknown; known: rigid, flexible");
+  for (const auto& m : clubModelRegistry())
+    if (name == m.name) return m.make(d);
+  std::string known;
+  for (const auto& n : clubModelNames()) known += (known.empty() ? "" : ", ") + n;
+  throw InputError("club model '" + name + "' is unknown; known: " + known);
 }
 
 }  // namespace golfdrive::shaft

@@ -6,9 +6,9 @@ include(GoogleTest)
 # impact, shaft, golfer and its golfer_flexible and feasibility parts,
 # optim) links only that module and what it depends on; a layer of
 # scenarios/ (drive, config, io, replay, diagnose) links that layer; the
-# tasks' folders (noise, optimize, reference, sweep, shaft_task) link the
-# tasks. A folder not in the table below is an error, so a new one says what
-# it tests. Tests that take long live in test suites whose name starts with
+# tasks' folders (tasks for the registry, noise, optimize, reference,
+# sweep, shaft_task) link the tasks. A folder not in the table below is an
+# error, so a new one says what it tests. Tests that take long live in test suites whose name starts with
 # "Slow" (ctest name "<folder>.Slow..."); the README's test command leaves
 # them out and `./test.sh --slow` runs them too.
 set(test_links_core golfdrive_core)
@@ -25,7 +25,7 @@ set(test_links_config golfdrive_config)
 set(test_links_io golfdrive_io)
 set(test_links_replay golfdrive_replay)
 set(test_links_diagnose golfdrive_diagnose)
-foreach(task noise optimize reference sweep shaft_task)
+foreach(task tasks noise optimize reference sweep shaft_task)
   set(test_links_${task} golfdrive_tasks)
 endforeach()
 file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)

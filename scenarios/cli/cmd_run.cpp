@@ -2,11 +2,8 @@
 #include <iostream>
 
 #include "scenarios/cli/commands.h"
-#include "scenarios/tasks/simulate_task.h"
-#include "scenarios/tasks/flight_task.h"
-#include "scenarios/tasks/noise_task.h"
 #include "scenarios/config/scenario.h"
-#include "scenarios/tasks/sweep_task.h"
+#include "scenarios/tasks/task_registry.h"
 #include "core/version.h"
 
 namespace golfdrive::cli {
@@ -20,35 +17,21 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   auto resume = std::make_shared<bool>(false);
   cmd->add_option("scenario", *scenario_path, "scenario YAML file")->check(CLI::ExistingFile);
   cmd->add_option("--out", *out_dir, "output directory")->capture_default_str();
-  cmd->add_flag("--resume", *resume, "task sweep: keep finished variants, continue unfinished optimisations");
+  cmd->add_flag("--resume", *resume, "tasks sweep and optimize: keep finished variants, continue unfinished optimisations from their checkpoints");
   cmd->callback([scenario_path, out_dir, resume, &exit_code] {
     const scenarios::Scenario s = scenario_path->empty()
                                       ? scenarios::embeddedDefaultScenario()
                                       : scenarios::loadScenarioFile(*scenario_path);
     std::cout << "golfdrive " << versionString() << "  scenario " << s.source_name << "\n";
     if (!s.description.empty()) std::cout << "         " << s.description << "\n";
-    if (s.task == "simulate") {
-      scenarios::runDriveScenario(s, *out_dir);
-    } else if (s.task == "optimize") {
-      // The scenario's own options; `golfdrive optimize` adds --threads,
-      // --resume and the other overrides.
-      const auto out = scenarios::runOptimization(scenarios::optimizationSetup(s), s.optimize, *out_dir, false,
-                                                  scenarios::consoleProgress());
-      std::cout << "golfdrive run: " << out.evaluations << " evaluations, best cost " << out.cost
-                << "; wrote " << *out_dir << "/results.json, history.csv, schedule.yaml\n";
-    } else if (s.task == "sweep") {
-      scenarios::SweepRunOptions options;  // golfdrive sweep adds --threads and --max-evals
-      options.resume = *resume;
-      options.progress = scenarios::consoleProgress();
-      options.log = &std::cout;
-      scenarios::runSweep(*s.sweep, *out_dir, options);
-    } else if (s.task == "noise") {
-      scenarios::NoiseRunOptions options;  // golfdrive noise adds --threads and --swings
-      options.log = &std::cout;
-      scenarios::runNoiseStudy(s, *out_dir, options);
-    } else {
-      scenarios::runFlightScenario(s, *out_dir);
-    }
+    // The scenario's own options; `golfdrive optimize`, `sweep` and
+    // `noise` add --threads and their other overrides.
+    scenarios::TaskRun run;
+    run.out_dir = *out_dir;
+    run.resume = *resume;
+    run.progress = scenarios::consoleProgress();
+    run.log = &std::cout;
+    scenarios::runTask(s, run);
     exit_code = 0;
   });
 }

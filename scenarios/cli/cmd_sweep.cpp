@@ -6,6 +6,7 @@
 #include "core/version.h"
 #include "scenarios/cli/commands.h"
 #include "scenarios/tasks/sweep_task.h"
+#include "scenarios/tasks/task_registry.h"
 
 namespace golfdrive::cli {
 namespace {
@@ -42,6 +43,7 @@ void addSweepCommand(CLI::App& app, int& exit_code) {
     options.max_evaluations = o->max_evals;
     options.progress = scenarios::consoleProgress();
     options.log = &std::cout;
+    options.run_variant = scenarios::runTask;
     scenarios::runSweep(sweep, o->out_dir, options);
     exit_code = 0;
   });

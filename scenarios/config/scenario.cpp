@@ -15,6 +15,11 @@ namespace golfdrive::scenarios {
 extern const char* const kEmbeddedNominalScenario;
 extern const char* const kEmbeddedNominalScenarioName;
 
+const std::vector<std::string>& scenarioTaskNames() {
+  static const std::vector<std::string> names = {"flight", "simulate", "optimize", "sweep", "noise"};
+  return names;
+}
+
 namespace {
 Scenario parse(const std::string& text, const std::string& source_name,
                const std::string& base_dir) {
@@ -24,7 +29,7 @@ Scenario parse(const std::string& text, const std::string& source_name,
   s.sha256 = sha256Hex(text);
   s.name = root.text("name", "");
   s.description = root.text("description", "");
-  s.task = root.choice("task", {"flight", "simulate", "optimize", "sweep", "noise"}, "flight");
+  s.task = root.choice("task", scenarioTaskNames(), "flight");
   if (s.task == "sweep") {
     // A sweep reads and checks its own keys, its base and its variants.
     s.sweep = std::make_shared<const SweepScenario>(readSweepScenario(root, s.sha256, base_dir));

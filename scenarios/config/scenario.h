@@ -18,6 +18,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "ballflight/ballflight.h"
 #include "core/launch.h"
@@ -44,6 +45,10 @@ struct Scenario {
   NoiseOptions noise;               ///< task noise; its seed is `seed`
   std::shared_ptr<const SweepScenario> sweep;  ///< task sweep
 };
+
+/// The values the `task:` key takes, each with the sections it reads here
+/// (tasks/task_registry.h runs them).
+const std::vector<std::string>& scenarioTaskNames();
 
 Scenario loadScenarioFile(const std::string& path);
 

@@ -134,14 +134,13 @@ SweepRow runVariant(const SweepScenario& sweep, const SweepVariant& v, const Pre
   writeFileAtomically((fs::path(p.dir) / "scenario.yaml").string(), p.text);
   writeRecord(record_path, sweep, v.name, p.sha256, false);
   if (options.log) *options.log << "sweep: variant " << v.name << " (" << p.scenario.task << ") -> " << p.dir << "/\n";
-  if (p.scenario.task == "optimize") {
-    OptimizeOptions o = p.scenario.optimize;
-    if (options.threads > 0) o.threads = options.threads;
-    // Checkpoints in the folder belong to this text when the record says so.
-    runOptimization(optimizationSetup(p.scenario), o, p.dir, options.resume && same_text, options.progress);
-  } else {
-    runDriveScenario(p.scenario, p.dir);
-  }
+  TaskRun run;
+  run.out_dir = p.dir;
+  // Checkpoints in the folder belong to this text when the record says so.
+  run.resume = options.resume && same_text;
+  run.threads = options.threads;
+  run.progress = options.progress;
+  options.run_variant(p.scenario, run);
   writeRecord(record_path, sweep, v.name, p.sha256, true);
   row.values = keyNumbersOf(results_path);
   return row;
@@ -162,6 +161,7 @@ std::vector<SweepRow> runSweep(const SweepScenario& sweep, const std::string& ou
     p.scenario = parseVariantScenario(sweep, i, p.text, (fs::path(p.dir) / "scenario.yaml").string());
     prepared.push_back(std::move(p));
   }
+  if (!options.run_variant) throw std::invalid_argument("runSweep: SweepRunOptions::run_variant is not set");
   if (!options.resume) refuseExistingResults(sweep, out_dir);
   std::vector<SweepRow> rows;
   for (std::size_t i = 0; i < sweep.variants.size(); ++i)

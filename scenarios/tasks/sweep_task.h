@@ -14,6 +14,7 @@
 #include "scenarios/config/scenario.h"
 #include "scenarios/config/sweep_file.h"
 #include "scenarios/tasks/optimize_task.h"
+#include "scenarios/tasks/task.h"
 
 namespace golfdrive::scenarios {
 
@@ -23,6 +24,9 @@ struct SweepRunOptions {
   int max_evaluations = 0;  ///< > 0: every optimize variant's budget
   OptimizeProgressSink progress;   ///< an optimize variant's progress
   std::ostream* log = nullptr;     ///< per-variant lines and the final table
+  /// Runs one variant's scenario (a simulate or optimize task) into its
+  /// folder: task_registry.h's runTask, which also registers this task.
+  TaskFunction run_variant;
 };
 
 /// One variant's key numbers (sweepKeyNames order); empty where it has none.

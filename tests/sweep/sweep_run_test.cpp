@@ -15,12 +15,20 @@
 #include "core/units.h"
 #include "scenarios/tasks/simulate_task.h"
 #include "scenarios/tasks/sweep_task.h"
+#include "scenarios/tasks/task_registry.h"
 
 namespace golfdrive::scenarios {
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+
+// A sweep whose variants run as `golfdrive run` runs them.
+SweepRunOptions registryRun() {
+  SweepRunOptions o;
+  o.run_variant = runTask;
+  return o;
+}
 
 const std::string kNominal = std::string(GOLFDRIVE_SOURCE_DIR) + "/scenarios/nominal_drive.yaml";
 
@@ -74,7 +82,7 @@ nlohmann::json aloneKeyNumbers(double tee_in, const fs::path& dir) {
 
 TEST(SweepRun, TwoTeesWriteComparisonRowsEqualToEachVariantAlone) {
   const fs::path dir = test_support::freshTempDir("sweep", "two_tees");
-  const std::vector<SweepRow> rows = runSweep(twoTees(), (dir / "sweep").string(), {});
+  const std::vector<SweepRow> rows = runSweep(twoTees(), (dir / "sweep").string(), registryRun());
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_FALSE(rows[0].reused);
 
@@ -123,7 +131,7 @@ TEST(SweepRun, TwoTeesWriteComparisonRowsEqualToEachVariantAlone) {
 TEST(SweepRun, ResumeKeepsAFinishedVariantAndRunsAnUnfinishedOne) {
   const fs::path dir = test_support::freshTempDir("sweep", "resume");
   const std::string out = (dir / "sweep").string();
-  runSweep(twoTees(), out, {});
+  runSweep(twoTees(), out, registryRun());
   const fs::path kept = dir / "sweep" / "tee4" / "results.json";
   const fs::path redone = dir / "sweep" / "tee_short" / "results.json";
   const auto kept_time = fs::last_write_time(kept);
@@ -133,7 +141,7 @@ TEST(SweepRun, ResumeKeepsAFinishedVariantAndRunsAnUnfinishedOne) {
   // Without --resume the folder is refused, pointing at --resume; the
   // command line turns that into exit code 2.
   try {
-    runSweep(twoTees(), out, {});
+    runSweep(twoTees(), out, registryRun());
     ADD_FAILURE() << "an existing sweep folder was overwritten";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("--resume"));
@@ -144,7 +152,7 @@ TEST(SweepRun, ResumeKeepsAFinishedVariantAndRunsAnUnfinishedOne) {
   EXPECT_THAT(test_support::slurpFile(dir / "cli.log"), HasSubstr("pass --resume"));
   EXPECT_EQ(fs::last_write_time(kept), kept_time);
 
-  SweepRunOptions resume;
+  SweepRunOptions resume = registryRun();
   resume.resume = true;
   const std::vector<SweepRow> rows = runSweep(twoTees(), out, resume);
   EXPECT_TRUE(rows[0].reused);
@@ -169,7 +177,7 @@ TEST(SweepRun, ResumedOptimizeVariantContinuesFromItsCheckpoints) {
       "name: one\ntask: sweep\nbase: " + base + "\nvariants:\n  - name: short_club\n"
       "    set: {club.length_in: 44, optimize: {algorithm: cmaes}}\n",
       "one.yaml", "");
-  SweepRunOptions options;
+  SweepRunOptions options = registryRun();
   // One run of one CMA-ES generation (the base's continuation replaced: its
   // steps would get a share of 20 each): the test is about the files.
   options.max_evaluations = 20;

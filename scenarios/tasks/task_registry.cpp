@@ -1,0 +1,70 @@
+// The registry of tasks (task_registry.h): each entry adapts a TaskRun to
+// its task's own run options.
+#include "scenarios/tasks/task_registry.h"
+
+#include "core/input_error.h"
+#include "scenarios/tasks/flight_task.h"
+#include "scenarios/tasks/noise_task.h"
+#include "scenarios/tasks/optimize_task.h"
+#include "scenarios/tasks/simulate_task.h"
+#include "scenarios/tasks/sweep_task.h"
+
+namespace golfdrive::scenarios {
+namespace {
+
+void runSimulate(const Scenario& s, const TaskRun& run) { runDriveScenario(s, run.out_dir); }
+
+void runFlight(const Scenario& s, const TaskRun& run) { runFlightScenario(s, run.out_dir); }
+
+void runOptimize(const Scenario& s, const TaskRun& run) {
+  OptimizeOptions options = s.optimize;
+  if (run.threads > 0) options.threads = run.threads;
+  const OptimizeOutcome out = runOptimization(optimizationSetup(s), options, run.out_dir, run.resume, run.progress);
+  if (run.log)
+    *run.log << "golfdrive run: " << out.evaluations << " evaluations, best cost " << out.cost << "; wrote "
+             << run.out_dir << "/results.json, history.csv, schedule.yaml\n";
+}
+
+void runSweepTask(const Scenario& s, const TaskRun& run) {
+  SweepRunOptions options;
+  options.resume = run.resume;
+  options.threads = run.threads;
+  options.max_evaluations = run.max_evaluations;
+  options.progress = run.progress;
+  options.log = run.log;
+  options.run_variant = runTask;
+  runSweep(*s.sweep, run.out_dir, options);
+}
+
+void runNoise(const Scenario& s, const TaskRun& run) {
+  NoiseRunOptions options;
+  options.threads = run.threads;
+  options.log = run.log;
+  runNoiseStudy(s, run.out_dir, options);
+}
+
+}  // namespace
+
+const std::vector<RegisteredTask>& registeredTasks() {
+  static const std::vector<RegisteredTask> tasks = {
+      {"flight", "fly the scenario's launch (thesis Sec. 3.4)", runFlight},
+      {"simulate", "swing, strike and fly one drive", runSimulate},
+      {"optimize", "optimise the swing's activation timings (thesis Sec. 3.5)", runOptimize},
+      {"sweep", "run a what-if experiment's variants and compare with the thesis", runSweepTask},
+      {"noise", "swing a drive many times with timing noise (thesis Sec. 5.2)", runNoise},
+  };
+  return tasks;
+}
+
+const RegisteredTask& findTask(const std::string& name) {
+  std::string known;
+  for (const auto& t : registeredTasks()) {
+    if (t.name == name) return t;
+    known += (known.empty() ? "" : ", ") + t.name;
+  }
+  throw InputError("task '" + name + "' is unknown (known: " + known + ")");
+}
+
+void runTask(const Scenario& scenario, const TaskRun& run) { findTask(scenario.task).run(scenario, run); }
+
+}  // namespace golfdrive::scenarios
