@@ -45,9 +45,7 @@ const std::vector<std::string>& aeroModelNames() {
 AeroModel aeroModel(std::string_view name) {
   for (const auto& m : registry())
     if (name == m.name) return m.model;
-  std::string known;
-  for (const auto& n : aeroModelNames()) known += (known.empty() ? "" : ", ") + n;
-  throw InputError("unknown aerodynamic model '" + std::string(name) + "' (known: " + known + ")");
+  throw InputError("unknown aerodynamic model '" + std::string(name) + "' (known: " + knownNames(aeroModelNames()) + ")");
 }
 
 }  // namespace golfdrive::ballflight

@@ -38,9 +38,7 @@ const std::vector<std::string>& impactModelNames() {
 ImpactModel impactModel(const std::string& name) {
   for (const auto& m : registry())
     if (m.name == name) return m;
-  std::string known;
-  for (const auto& n : impactModelNames()) known += (known.empty() ? "" : ", ") + n;
-  throw InputError("unknown impact model '" + name + "' (known: " + known + ")");
+  throw InputError("unknown impact model '" + name + "' (known: " + knownNames(impactModelNames()) + ")");
 }
 
 }  // namespace golfdrive::impact

@@ -162,9 +162,7 @@ std::vector<std::string> clubModelNames() {
 std::unique_ptr<ClubModel> makeClubModel(const std::string& name, const ClubDescription& d) {
   for (const auto& m : clubModelRegistry())
     if (name == m.name) return m.make(d);
-  std::string known;
-  for (const auto& n : clubModelNames()) known += (known.empty() ? "" : ", ") + n;
-  throw InputError("club model '" + name + "' is unknown; known: " + known);
+  throw InputError("club model '" + name + "' is unknown; known: " + knownNames(clubModelNames()));
 }
 
 }  // namespace golfdrive::shaft

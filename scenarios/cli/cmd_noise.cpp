@@ -1,5 +1,5 @@
 // golfdrive noise SCENARIO --out DIR [--threads N] [--swings N]: the
-// timing-noise study of thesis Sec. 5.2 (scenarios/noise_task.h): the
+// timing-noise study of thesis Sec. 5.2 (scenarios/tasks/noise_task.h): the
 // scenario's drive, then N swings with every activation timing shifted by
 // uniform noise, the ball teed where the scenario puts it.
 #include <iostream>

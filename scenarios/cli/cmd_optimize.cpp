@@ -32,7 +32,7 @@ struct OptimizeCliOptions {
 scenarios::SwingOptimizationSetup setupFor(const OptimizeCliOptions& o,
                                            scenarios::OptimizeOptions& options) {
   if (!o.scenario.empty()) {
-    // A drive scenario (scenarios/scenario.h): its golfer, club, tee,
+    // A drive scenario (scenarios/config/scenario.h): its golfer, club, tee,
     // schedule (the start point), ball, weather and impact model.
     const scenarios::Scenario sc = scenarios::loadScenarioFile(o.scenario);
     if (sc.task != "simulate" && sc.task != "optimize")

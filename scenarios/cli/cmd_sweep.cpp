@@ -1,5 +1,5 @@
 // golfdrive sweep SCENARIO --out DIR: runs every variant of a sweep
-// scenario (scenarios/sweep_task.h; the experiments of thesis Chapter 5 are
+// scenario (scenarios/tasks/sweep_task.h; the experiments of thesis Chapter 5 are
 // in scenarios/experiments/) and compares them with the thesis's numbers.
 #include <iostream>
 

@@ -66,9 +66,7 @@ std::vector<std::pair<std::string, double>> readThesisNumbers(const YAML::Node& 
     const std::string key = it->first.Scalar();
     const std::string where = at(source, lineOf(it->first)) + ": key 'variants.thesis." + key + "'";
     if (std::find(known.begin(), known.end(), key) == known.end()) {
-      std::string list;
-      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-      throw InputError(where + ": not a compared key (one of: " + list + ")");
+      throw InputError(where + ": not a compared key (one of: " + knownNames(known) + ")");
     }
     const std::string& s = it->second.IsScalar() ? it->second.Scalar() : std::string();
     char* end = nullptr;

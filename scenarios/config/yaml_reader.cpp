@@ -178,9 +178,7 @@ std::string YamlMap::choice(const std::string& key, const std::vector<std::strin
   const std::string v = text(key, default_value);
   for (const auto& a : allowed)
     if (v == a) return v;
-  std::string list;
-  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-  fail(key, "'" + v + "' is not one of: " + list);
+  fail(key, "'" + v + "' is not one of: " + knownNames(allowed));
 }
 
 std::vector<double> YamlMap::numbers(const std::string& key, Range range, size_t min_count,

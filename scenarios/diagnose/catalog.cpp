@@ -132,12 +132,7 @@ const std::array<std::string, kOutputCount>& outputNames(DataKind kind) {
 }
 
 const Candidate& candidateNamed(const std::string& name) {
-  std::string known;
-  for (const auto& c : catalog()) {
-    if (c.name == name) return c;
-    known += (known.empty() ? "" : ", ") + c.name;
-  }
-  throw InputError("unknown candidate '" + name + "' (known: " + known + ")");
+  return findNamed(catalog(), name, "candidate");
 }
 
 }  // namespace golfdrive::scenarios

@@ -6,7 +6,7 @@
 /// optional tee height of Sec. 5.3. A point is a plain vector (what
 /// optim's minimisers take); this file maps it to and from a schedule.
 ///
-/// Sequencing (Sec. 3.5.2, the same pairs scenarios/golfer_config.h's
+/// Sequencing (Sec. 3.5.2, the same pairs scenarios/config/golfer_config.h's
 /// schedule reader enforces): every generator switches on before it
 /// switches off; no downswing generator switches on before its backswing
 /// generator (for the shoulder, before the backswing generator switches

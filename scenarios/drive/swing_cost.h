@@ -46,7 +46,7 @@
 namespace golfdrive::scenarios {
 
 /// Everything the optimisation problem needs, as plain data: the drive
-/// scenario loader (scenarios/drive.h) fills it from YAML.
+/// scenario loader (scenarios/drive/drive.h) fills it from YAML.
 struct SwingOptimizationSetup {
   golfer::GolferParams golfer;
   std::string club_model = "rigid";
@@ -87,7 +87,7 @@ struct SwingOptimizationSetup {
 SwingOptimizationSetup nominalSetup(const shaft::ClubDescription& club);
 
 struct DriveSetup;
-/// The optimisation setup of a drive scenario (scenarios/drive.h): its
+/// The optimisation setup of a drive scenario (scenarios/drive/drive.h): its
 /// golfer, club, tee (ball-bottom height), swing, ball, flight, impact
 /// model and schedule (the start point).
 SwingOptimizationSetup optimizationSetupFrom(const DriveSetup& drive);

@@ -1,4 +1,4 @@
-// Rasteriser behind scenarios/plot.h: an RGB canvas, Bresenham lines, a 5×7
+// Rasteriser behind scenarios/io/plot.h: an RGB canvas, Bresenham lines, a 5×7
 // font, "nice" tick steps (1, 2, 5 × 10^k) and libpng output.
 #include "scenarios/io/plot.h"
 

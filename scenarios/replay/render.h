@@ -14,16 +14,9 @@
 
 #include "core/vec3.h"
 #include "scenarios/io/png_image.h"
-
-namespace SimTK {
-class MultibodySystem;
-class State;
-class DecorativeGeometry;
-}  // namespace SimTK
+#include "scenarios/replay/capture.h"
 
 namespace golfdrive::scenarios {
-
-struct Replay;
 
 /// A pinhole camera in the global frame.
 struct Camera {

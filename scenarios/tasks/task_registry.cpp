@@ -26,14 +26,9 @@ void runOptimize(const Scenario& s, const TaskRun& run) {
 }
 
 void runSweepTask(const Scenario& s, const TaskRun& run) {
-  SweepRunOptions options;
-  options.resume = run.resume;
-  options.threads = run.threads;
-  options.max_evaluations = run.max_evaluations;
-  options.progress = run.progress;
-  options.log = run.log;
-  options.run_variant = runTask;
-  runSweep(*s.sweep, run.out_dir, options);
+  // SweepRunOptions in its fields' order: resume, threads, max_evaluations,
+  // progress, log, and the variants run as any scenario's task.
+  runSweep(*s.sweep, run.out_dir, {run.resume, run.threads, run.max_evaluations, run.progress, run.log, runTask});
 }
 
 void runNoise(const Scenario& s, const TaskRun& run) {
@@ -56,14 +51,7 @@ const std::vector<RegisteredTask>& registeredTasks() {
   return tasks;
 }
 
-const RegisteredTask& findTask(const std::string& name) {
-  std::string known;
-  for (const auto& t : registeredTasks()) {
-    if (t.name == name) return t;
-    known += (known.empty() ? "" : ", ") + t.name;
-  }
-  throw InputError("task '" + name + "' is unknown (known: " + known + ")");
-}
+const RegisteredTask& findTask(const std::string& name) { return findNamed(registeredTasks(), name, "task"); }
 
 void runTask(const Scenario& scenario, const TaskRun& run) { findTask(scenario.task).run(scenario, run); }
 

@@ -1,4 +1,4 @@
-// The clubhead YAML reader (scenarios/clubhead_config.h), the default head
+// The clubhead YAML reader (scenarios/config/clubhead_config.h), the default head
 // file and the `golfdrive impact` command contract: one JSON object with
 // the documented keys, exit code 2 with a clear message on bad input.
 #include <gtest/gtest.h>

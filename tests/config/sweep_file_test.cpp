@@ -1,4 +1,4 @@
-// The sweep file and its overrides (scenarios/sweep_task.h): each variant's
+// The sweep file and its overrides (scenarios/tasks/sweep_task.h): each variant's
 // scenario is the base with its `set` applied, and every bad entry is an
 // InputError at its line in the sweep file.
 #include <gmock/gmock.h>

@@ -1,4 +1,4 @@
-// The timing-noise study's inputs (scenarios/noise_task.h): the 21 timings
+// The timing-noise study's inputs (scenarios/tasks/noise_task.h): the 21 timings
 // of the schedule, the seeded uniform offsets, the noisy schedules'
 // sequencing, the strike pattern's axes and the noise: section's keys.
 #include <gmock/gmock.h>

@@ -1,4 +1,4 @@
-// Running the timing-noise study (scenarios/noise_task.h) on the nominal
+// Running the timing-noise study (scenarios/tasks/noise_task.h) on the nominal
 // drive with a few swings: zero noise repeats the nominal drive exactly,
 // the results do not depend on the thread count, seeds matter, and the
 // command writes its files and rejects bad input with exit code 2.

@@ -1,6 +1,6 @@
 // Reference swings: every scenario in tests/reference/ is run and compared
 // with its stored record (key numbers and 10 ms time series) within the
-// tolerances of scenarios/reference.cpp, which say why each is what it is.
+// tolerances of scenarios/tasks/reference_task.cpp, which say why each is what it is.
 // `golfdrive reference --update` regenerates the records deliberately.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Running a sweep (scenarios/sweep_task.h) on the simulate nominal drive:
+// Running a sweep (scenarios/tasks/sweep_task.h) on the simulate nominal drive:
 // two tees, the comparison files, the numbers of each variant run alone,
 // and --resume keeping a finished variant's files.
 #include <gmock/gmock.h>
