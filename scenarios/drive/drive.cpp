@@ -23,8 +23,8 @@ impact::Ball impactBall(const ballflight::BallProperties& ball) {
   return b;
 }
 
-DriveRig prepareDrive(const DriveSetup& setup) {
-  DriveRig rig;
+DriveAtAddress prepareDrive(const DriveSetup& setup) {
+  DriveAtAddress rig;
   rig.club = shaft::makeClubModel(setup.club_model, setup.club);
   golfer::AddressOptions options = setup.address;
   options.tee_height_m = setup.tee.ballBottomHeight_m();
@@ -64,12 +64,12 @@ constexpr double kOutlineMargin = 1.5;   // × the face's half width / height
 
 }  // namespace
 
-double DriveRun::witness(const golfer::GolferSystem& g, const SimTK::State& s) const {
+double DriveInProgress::witness(const golfer::GolferSystem& g, const SimTK::State& s) const {
   if (impact_done) return 1.0;  // rising only: raises no further event
   return impact::faceContact(head, g.headRotation(s), g.faceCentre(s), p_GBall, ball.radius_m).gap_m;
 }
 
-bool DriveRun::onContact(const golfer::GolferSystem& g, SimTK::State& s) {
+bool DriveInProgress::onContact(const golfer::GolferSystem& g, SimTK::State& s) {
   const impact::FaceContact c = impact::faceContact(head, g.headRotation(s), g.faceCentre(s),
                                                     p_GBall, ball.radius_m);
   const bool at_face = std::abs(c.toe_m) <= kOutlineMargin * head.face_half_width_m &&
@@ -103,7 +103,7 @@ bool DriveRun::onContact(const golfer::GolferSystem& g, SimTK::State& s) {
   return false;
 }
 
-Vec3 DriveRun::ballCentreAt(double t_s) const {
+Vec3 DriveInProgress::ballCentreAt(double t_s) const {
   const auto& path = result.flight.trajectory;
   if (!result.flown || t_s <= result.impact_time_s || path.empty()) return p_GBall;
   const double tau = t_s - result.impact_time_s;  // flight clock starts at impact
@@ -116,10 +116,10 @@ Vec3 DriveRun::ballCentreAt(double t_s) const {
   return path.back().position_m_InG;
 }
 
-DriveResult simulateDrive(const DriveSetup& setup, const DriveRig& rig,
+DriveResult simulateDrive(const DriveSetup& setup, const DriveAtAddress& rig,
                           const DriveObservers& observers) {
   const auto wall0 = std::chrono::steady_clock::now();
-  DriveRun run(setup, rig);
+  DriveInProgress run(setup, rig);
   DriveResult& r = run.result;
   golfer::SwingEvent contact;
   contact.name = "clubface-ball contact";

@@ -62,13 +62,13 @@ struct DriveSetup {
 impact::Ball impactBall(const ballflight::BallProperties& ball);
 
 /// The golfer at address with its club and the teed ball.
-struct DriveRig {
+struct DriveAtAddress {
   std::unique_ptr<shaft::ClubModel> club;
   golfer::AddressPose pose;
   Vec3 p_GBallCentre_m;   ///< the teed ball's centre
 };
 /// Solves the address pose; InputError if it does not converge.
-DriveRig prepareDrive(const DriveSetup& setup);
+DriveAtAddress prepareDrive(const DriveSetup& setup);
 
 /// Clubhead delivery at first contact, conventions.md meanings.
 struct DeliveryReport {
@@ -110,7 +110,7 @@ struct DriveObservers {
 
 /// Runs swing -> impact -> flight. Throws InputError for a setup the
 /// modules reject; a swing that misses the ball is a result, not an error.
-DriveResult simulateDrive(const DriveSetup& setup, const DriveRig& rig,
+DriveResult simulateDrive(const DriveSetup& setup, const DriveAtAddress& rig,
                           const DriveObservers& observers = {});
 
 /// Where the swing passes through thesis Sec. 3.5.3's ball window as the
@@ -126,6 +126,6 @@ struct WindowPoint {
   double ball_height_error_m = 0.0;  ///< ball centre off its teed height (event localisation only)
 };
 /// Swings without a ball and lists every window point, in time order.
-std::vector<WindowPoint> findWindowPoints(const DriveSetup& setup, const DriveRig& rig);
+std::vector<WindowPoint> findWindowPoints(const DriveSetup& setup, const DriveAtAddress& rig);
 
 }  // namespace golfdrive::scenarios

@@ -11,12 +11,12 @@ namespace golfdrive::scenarios {
 
 /// One drive in progress: the teed ball, the clubhead, and what the impact
 /// event has found so far.
-struct DriveRun {
-  DriveRun(const DriveSetup& s, const DriveRig& r)
+struct DriveInProgress {
+  DriveInProgress(const DriveSetup& s, const DriveAtAddress& r)
       : setup(s), rig(r), head(s.club.head), ball(impactBall(s.flight.ball)),
         p_GBall(r.p_GBallCentre_m) {}
   const DriveSetup& setup;
-  const DriveRig& rig;
+  const DriveAtAddress& rig;
   impact::Clubhead head;
   impact::Ball ball;
   Vec3 p_GBall;
@@ -46,7 +46,7 @@ inline Vec3 ballCentreAtFaceCentre(const golfer::GolferSystem& g, const SimTK::S
 }
 
 /// Thesis Sec. 3.5.3's window around the teed ball for this rig.
-golfer::BallWindow ballWindow(const DriveSetup& setup, const DriveRig& rig);
+golfer::BallWindow ballWindow(const DriveSetup& setup, const DriveAtAddress& rig);
 
 /// Applies the ball's reaction −J at the contact point to the clubhead
 /// body as an impulse: Δu = M⁻¹(Jᵀ(−J) − Gᵀλ) with G Δu = 0, so the

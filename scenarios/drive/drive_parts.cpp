@@ -9,7 +9,7 @@
 
 namespace golfdrive::scenarios {
 
-golfer::BallWindow ballWindow(const DriveSetup& setup, const DriveRig& rig) {
+golfer::BallWindow ballWindow(const DriveSetup& setup, const DriveAtAddress& rig) {
   golfer::BallWindow w;
   w.p_GFaceAtAddress_m = rig.pose.face_centre_m;
   w.ball_centre_height_m = rig.p_GBallCentre_m.y;
@@ -90,7 +90,7 @@ void ShaftSampler::appendColumns(golfer::SwingResult& swing) const {
 
 namespace golfdrive::scenarios {
 
-std::vector<WindowPoint> findWindowPoints(const DriveSetup& setup, const DriveRig& rig) {
+std::vector<WindowPoint> findWindowPoints(const DriveSetup& setup, const DriveAtAddress& rig) {
   const golfer::BallWindow window = ballWindow(setup, rig);
   const impact::Clubhead head = setup.club.head;
   const double r = setup.flight.ball.radius_m();

@@ -118,7 +118,7 @@ optim::Box ScheduleSpace::localBox(const std::vector<double>& centre, double dt_
 }
 
 std::vector<double> ScheduleSpace::toVector(const ActivationSchedule& s,
-                                            const SchedulePointExtras& extras) const {
+                                            const ExtraVariableValues& extras) const {
   std::vector<double> x;
   for (const Field& f : kFields) x.push_back(s.*(f.member));
   if (m_options.tee_height) {
@@ -136,8 +136,8 @@ ActivationSchedule ScheduleSpace::toSchedule(const std::vector<double>& x) const
   return s;
 }
 
-SchedulePointExtras ScheduleSpace::extras(const std::vector<double>& x) const {
-  SchedulePointExtras e;
+ExtraVariableValues ScheduleSpace::extras(const std::vector<double>& x) const {
+  ExtraVariableValues e;
   if (m_options.tee_height) {
     e.has_tee_height = true;
     e.tee_height_m = x.at(std::size_t(index("tee_height_m")));

@@ -35,7 +35,7 @@ struct ScheduleSpaceOptions {
 };
 
 /// What a point sets besides the schedule.
-struct SchedulePointExtras {
+struct ExtraVariableValues {
   bool has_tee_height = false;
   double tee_height_m = 0.0;
 };
@@ -62,10 +62,10 @@ public:
                       double dtee_m = 0.0127) const;
 
   std::vector<double> toVector(const golfer::ActivationSchedule& s,
-                               const SchedulePointExtras& extras = {}) const;
+                               const ExtraVariableValues& extras = {}) const;
   /// The schedule of a point (which must satisfy the constraints: repair first).
   golfer::ActivationSchedule toSchedule(const std::vector<double>& x) const;
-  SchedulePointExtras extras(const std::vector<double>& x) const;
+  ExtraVariableValues extras(const std::vector<double>& x) const;
 
   /// Largest sequencing violation, s (0 when every pair is in order).
   double violation(const std::vector<double>& x) const;

@@ -180,7 +180,7 @@ SwingEvaluation SwingCost::evaluate(const std::vector<double>& x_in, int worker,
   r.repair_distance = std::sqrt(d2);
 
   const golfer::ActivationSchedule schedule = m_space.toSchedule(x);
-  const SchedulePointExtras extras = m_space.extras(x);
+  const ExtraVariableValues extras = m_space.extras(x);
   r.tee_height_m = extras.has_tee_height ? extras.tee_height_m : m_setup.address.tee_height_m;
   w.ball_centre_height_m = r.tee_height_m + m_setup.ball.radius_m;
   w.downswing_start_s = ScheduleSpace::downswingStart(schedule);

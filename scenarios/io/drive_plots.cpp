@@ -56,9 +56,9 @@ void markImpact(Plot& p, double t_impact) {
   p.addLine(label, {t_impact, t_impact}, {lo, hi}, kImpactRgb);
 }
 
-class Writer {
+class PlotFileWriter {
 public:
-  Writer(std::string dir, DrivePlotFiles& out) : m_dir(std::move(dir)), m_out(out) {}
+  PlotFileWriter(std::string dir, DrivePlotFiles& out) : m_dir(std::move(dir)), m_out(out) {}
   void write(const std::string& file, Plot& p, const std::string& why_empty) {
     if (p.series.empty()) {
       m_out.skipped.push_back(file + ": " + why_empty);
@@ -82,7 +82,7 @@ Plot swingPlot(const std::string& title, const std::string& y_label) {
   return p;
 }
 
-void swingPlots(const Table& t, double t_impact, Writer& w, DrivePlotFiles& out) {
+void swingPlots(const Table& t, double t_impact, PlotFileWriter& w, DrivePlotFiles& out) {
   const int time = t.find("time_s");
   if (time < 0 || t.rows.empty()) {
     for (const char* f : {"joint_angles_trunk.png", "joint_angles_lead_arm.png", "joint_angles_trail_arm.png",
@@ -136,7 +136,7 @@ void swingPlots(const Table& t, double t_impact, Writer& w, DrivePlotFiles& out)
   w.write("shaft_twist.png", twist, "no shaft_twist_deg column (rigid club)");
 }
 
-void flightPlots(const std::vector<ballflight::TrajectorySample>& traj, Writer& w) {
+void flightPlots(const std::vector<ballflight::TrajectorySample>& traj, PlotFileWriter& w) {
   // From the launch point, so the side view reads carry and apex directly.
   std::vector<double> x_yd, y_yd, z_yd;
   if (!traj.empty()) {
@@ -181,7 +181,7 @@ DrivePlotFiles writeDrivePlots(const std::string& out_dir, const std::vector<std
   std::filesystem::create_directories(out_dir, ec);
   if (!std::filesystem::is_directory(out_dir)) throw InputError(out_dir + ": cannot create the plots directory");
   DrivePlotFiles out;
-  Writer w(out_dir, out);
+  PlotFileWriter w(out_dir, out);
   swingPlots(Table{swing_columns, swing_rows}, impact_time_s, w, out);
   flightPlots(flight_trajectory, w);
   return out;

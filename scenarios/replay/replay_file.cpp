@@ -49,9 +49,9 @@ struct GzCloser {
 };
 using Gz = std::unique_ptr<gzFile_s, GzCloser>;
 
-class Writer {
+class GzWriter {
 public:
-  explicit Writer(const std::string& path) : m_f(gzopen(path.c_str(), "wb6")) {}
+  explicit GzWriter(const std::string& path) : m_f(gzopen(path.c_str(), "wb6")) {}
   bool open() const { return bool(m_f); }
   template <class T>
   void put(const T& v) { bytes(&v, sizeof v); }
@@ -65,7 +65,7 @@ private:
   Gz m_f;
 };
 
-void writeShape(Writer& w, const ReplayShape& s) {
+void writeShape(GzWriter& w, const ReplayShape& s) {
   w.put(std::uint8_t(s.kind));
   w.put(std::uint8_t(s.draw));
   w.bytes(s.rgb.data(), 3);
@@ -86,9 +86,9 @@ void writeShape(Writer& w, const ReplayShape& s) {
   }
 }
 
-class Reader {
+class GzReader {
 public:
-  explicit Reader(const std::string& path) : m_path(path), m_f(gzopen(path.c_str(), "rb")) {}
+  explicit GzReader(const std::string& path) : m_path(path), m_f(gzopen(path.c_str(), "rb")) {}
   bool open() const { return bool(m_f); }
   [[noreturn]] void fail(const std::string& what) const {
     throw InputError(m_path + ": " + where + (where.empty() ? "" : ": ") + what);
@@ -134,7 +134,7 @@ private:
   Gz m_f;
 };
 
-ReplayShape readShape(Reader& r) {
+ReplayShape readShape(GzReader& r) {
   ReplayShape s;
   const auto kind = r.get<std::uint8_t>(), draw = r.get<std::uint8_t>();
   if (kind > std::uint8_t(Kind::Cone)) r.fail("unknown shape kind " + std::to_string(kind));
@@ -177,7 +177,7 @@ bool ReplayShape::operator==(const ReplayShape& o) const {
 
 void writeReplay(const std::string& path, const Replay& replay) {
   const std::string tmp = path + ".tmp";
-  Writer w(tmp);
+  GzWriter w(tmp);
   if (!w.open()) throw InputError(path + ": cannot write the replay file");
   w.bytes(kMagic, sizeof kMagic);
   w.put(kVersion);
@@ -197,7 +197,7 @@ void writeReplay(const std::string& path, const Replay& replay) {
 
 Replay readReplay(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such replay file");
-  Reader r(path);
+  GzReader r(path);
   if (!r.open()) throw InputError(path + ": cannot open the replay file");
   r.where = "header";
   char magic[sizeof kMagic];

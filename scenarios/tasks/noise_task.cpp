@@ -176,15 +176,15 @@ void dropTimeSeries(DriveResult& r) {
 }
 
 // A worker's own rig: the same address pose (solved once) with its own club.
-DriveRig copyRig(const DriveSetup& setup, const DriveRig& rig) {
-  DriveRig copy;
+DriveAtAddress copyRig(const DriveSetup& setup, const DriveAtAddress& rig) {
+  DriveAtAddress copy;
   copy.club = shaft::makeClubModel(setup.club_model, setup.club);
   copy.pose = rig.pose;
   copy.p_GBallCentre_m = rig.p_GBallCentre_m;
   return copy;
 }
 
-void runSwing(DriveSetup& setup, const DriveRig& rig, const ActivationSchedule& nominal, NoiseSwing& swing) {
+void runSwing(DriveSetup& setup, const DriveAtAddress& rig, const ActivationSchedule& nominal, NoiseSwing& swing) {
   const NoisySchedule noisy = noisySchedule(nominal, swing.offsets_s);
   swing.sequencing_clamps = noisy.sequencing_clamps;
   setup.schedule = noisy.schedule;
@@ -413,7 +413,7 @@ NoiseStudy runNoiseStudy(const Scenario& sc, const std::string& out_dir, const N
   study.threads = std::clamp(noise.threads > 0 ? noise.threads : optim::hardwareThreads(), 1, noise.swings);
 
   const DriveSetup& setup = sc.drive;
-  std::vector<DriveRig> rigs;
+  std::vector<DriveAtAddress> rigs;
   rigs.push_back(prepareDrive(setup));
   study.nominal = simulateDrive(setup, rigs[0]);
   dropTimeSeries(study.nominal);

@@ -28,7 +28,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 /// What history.csv and the progress line need of one evaluation.
-struct Detail {
+struct EvaluationDetail {
   double cost = 0;
   int level = 0;
   double carry_yd = 0, offline_yd = 0, speed_mph = 0;
@@ -36,16 +36,16 @@ struct Detail {
 
 /// Details of every evaluation by its exact point, journaled to a file so
 /// a resumed run still knows the ones the optimiser's journal replays.
-class DetailStore {
+class EvaluationDetailStore {
 public:
-  explicit DetailStore(std::string path) : m_path(std::move(path)) {}
+  explicit EvaluationDetailStore(std::string path) : m_path(std::move(path)) {}
 
   void load() {
     std::ifstream in(m_path);
     std::string line;
     while (std::getline(in, line)) {
       std::istringstream ss(line);
-      Detail d;
+      EvaluationDetail d;
       std::vector<double> x;
       if (!(ss >> d.level >> d.cost >> d.carry_yd >> d.offline_yd >> d.speed_mph)) continue;
       double v;
@@ -55,7 +55,7 @@ public:
   }
   void discard() { std::remove(m_path.c_str()); }
 
-  void add(const std::vector<double>& x, const Detail& d) {
+  void add(const std::vector<double>& x, const EvaluationDetail& d) {
     std::lock_guard<std::mutex> lock(m_mutex);
     m_map[x] = d;
     std::ofstream out(m_path, std::ios::app);
@@ -70,19 +70,19 @@ public:
     out << '\n' << std::flush;
   }
 
-  Detail find(const std::vector<double>& x) const {
+  EvaluationDetail find(const std::vector<double>& x) const {
     std::lock_guard<std::mutex> lock(m_mutex);
     const auto it = m_map.find(x);
-    return it == m_map.end() ? Detail{} : it->second;
+    return it == m_map.end() ? EvaluationDetail{} : it->second;
   }
 
 private:
   std::string m_path;
   mutable std::mutex m_mutex;
-  std::map<std::vector<double>, Detail> m_map;
+  std::map<std::vector<double>, EvaluationDetail> m_map;
 };
 
-Detail detailOf(const SwingEvaluation& e) {
+EvaluationDetail detailOf(const SwingEvaluation& e) {
   return {e.cost, int(e.level), e.carry_yd, e.offline_yd,
           units::mpsToMph(e.struck ? e.delivery.clubhead_speed_mps : e.peak_clubhead_speed_mps)};
 }
@@ -117,7 +117,7 @@ bool loadStage(const std::string& path, optim::MinimizeResult& r) {
   return true;
 }
 
-std::string historyCsv(const ScheduleSpace& space, const DetailStore& details,
+std::string historyCsv(const ScheduleSpace& space, const EvaluationDetailStore& details,
                        const std::vector<std::pair<std::string, const optim::MinimizeResult*>>& stages) {
   std::string out = "evaluation,stage,generation,cost,level,carry_yd,offline_yd,clubhead_speed_mph";
   for (const auto& v : space.variables()) out += "," + v.name;
@@ -126,7 +126,7 @@ std::string historyCsv(const ScheduleSpace& space, const DetailStore& details,
   char buf[64];
   for (const auto& [stage, result] : stages) {
     for (const auto& e : result->history) {
-      const Detail d = details.find(e.x);
+      const EvaluationDetail d = details.find(e.x);
       std::snprintf(buf, sizeof buf, "%d,%s,%d,%.6f,%d,", ++n, stage.c_str(), e.generation, e.f, d.level);
       out += buf;
       std::snprintf(buf, sizeof buf, "%.3f,%.3f,%.3f", d.carry_yd, d.offline_yd, d.speed_mph);
@@ -201,7 +201,7 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
   search_setup.swing.accuracy = o.searchAccuracyOr(setup.swing.accuracy);
   SwingCost cost(search_setup, o.threads);
   const ScheduleSpace& space = cost.space();
-  DetailStore details(out_dir + "/evaluation_details.txt");
+  EvaluationDetailStore details(out_dir + "/evaluation_details.txt");
   if (resume) details.load();
   else details.discard();
 
@@ -226,7 +226,7 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
     p.evaluations = evaluations_before + so_far.evaluations;
     p.max_evaluations = o.max_evaluations;
     p.best_cost = so_far.f_best;
-    const Detail d = details.find(so_far.x_best);
+    const EvaluationDetail d = details.find(so_far.x_best);
     p.best.cost = d.cost;
     p.best.level = CostLevel(d.level);
     p.best.carry_yd = d.carry_yd;

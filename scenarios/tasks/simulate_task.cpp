@@ -24,7 +24,7 @@ using nlohmann::json;
 
 // Club, tee, ball and (after impact) the ball's whole flight path; the
 // renderer draws the ground.
-std::vector<SimTK::DecorativeGeometry> sceneGeometry(const DriveSetup& d, const DriveRig& rig,
+std::vector<SimTK::DecorativeGeometry> sceneGeometry(const DriveSetup& d, const DriveAtAddress& rig,
                                                      const golfer::GolferSystem& golfer,
                                                      const SimTK::State& state, const Vec3& p_GBall,
                                                      const ballflight::FlightResult* flight) {
@@ -116,7 +116,7 @@ json driveKeyNumbers(const DriveResult& r) {
           {"apex_yd", nullable(flown, units::mToYd(r.flight.apex_m))}};
 }
 
-json driveResultsJson(const Scenario& s, const DriveRig& rig, const DriveResult& r) {
+json driveResultsJson(const Scenario& s, const DriveAtAddress& rig, const DriveResult& r) {
   const DriveSetup& d = s.drive;
   json j = resultsHeader(s);
   j["swing_integrator"] = {{"method", d.swing.integrator},
@@ -196,7 +196,7 @@ void printDriveSummary(std::ostream& out, const DriveResult& r) {
 DriveResult runDriveScenario(const Scenario& s, const std::string& out_dir) {
   const auto wall0 = std::chrono::steady_clock::now();
   const DriveSetup& d = s.drive;
-  const DriveRig rig = prepareDrive(d);
+  const DriveAtAddress rig = prepareDrive(d);
   ReplayRecorder recorder;
   DriveObservers observers;
   if (d.outputs.replay)

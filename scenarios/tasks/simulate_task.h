@@ -26,7 +26,7 @@ DriveResult runDriveScenario(const Scenario& s, const std::string& out_dir);
 /// The delivery, launch and flight keys of conventions.md (clubhead_speed_mph
 /// ... apex_yd), null where the drive has none (no strike, nothing flown).
 nlohmann::json driveKeyNumbers(const DriveResult& r);
-nlohmann::json driveResultsJson(const Scenario& s, const DriveRig& rig, const DriveResult& r);
+nlohmann::json driveResultsJson(const Scenario& s, const DriveAtAddress& rig, const DriveResult& r);
 void printDriveSummary(std::ostream& out, const DriveResult& r);
 /// The swing's columns and rows as CSV (9 significant digits).
 std::string swingCsv(const golfer::SwingResult& r);

@@ -25,8 +25,8 @@ DriveSetup rigidSetup() {
   return d;
 }
 
-const DriveRig& rig() {
-  static const DriveRig r = prepareDrive(rigidSetup());
+const DriveAtAddress& rig() {
+  static const DriveAtAddress r = prepareDrive(rigidSetup());
   return r;
 }
 
@@ -75,7 +75,7 @@ const FaceAtPlane& faceAtPlane() {
 DriveResult strikeBallInThePath(bool stop_at_impact) {
   DriveSetup d = rigidSetup();
   d.stop_at_impact = stop_at_impact;
-  DriveRig r = prepareDrive(d);
+  DriveAtAddress r = prepareDrive(d);
   const FaceAtPlane& f = faceAtPlane();
   r.p_GBallCentre_m = f.p_face + f.n_face * (d.flight.ball.radius_m() + 0.002);
   return simulateDrive(d, r);
@@ -198,7 +198,7 @@ TEST(Miss, TheTable44SwingMissesAndSaysSo) {
 // different routes (the witness event here, the contact event there).
 TEST(WindowPoints, TeeTheBallWhereTheCostImposedItsCentreFaceImpact) {
   const Scenario s = embeddedDefaultScenario();
-  const DriveRig r = prepareDrive(s.drive);
+  const DriveAtAddress r = prepareDrive(s.drive);
   const std::vector<WindowPoint> points = findWindowPoints(s.drive, r);
   ASSERT_FALSE(points.empty());
   const WindowPoint& w = points.front();

@@ -91,7 +91,7 @@ TEST_F(NoiseRun, ZeroHalfWidthRepeatsTheNominalDriveExactly) {
 
   // The nominal drive run on its own, as golfdrive run does.
   Scenario alone = loadScenarioFile(kNominal);
-  const DriveRig rig = prepareDrive(alone.drive);
+  const DriveAtAddress rig = prepareDrive(alone.drive);
   const nlohmann::json expected = driveKeyNumbers(simulateDrive(alone.drive, rig));
   ASSERT_EQ(expected["carry_yd"].is_number(), true) << "the nominal drive strikes the ball";
   EXPECT_EQ(driveKeyNumbers(study.nominal), expected);

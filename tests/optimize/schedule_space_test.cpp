@@ -98,7 +98,7 @@ TEST(ScheduleSpace, TeeHeightIsAnOptionalExtraVariable) {
   o.tee_height = true;
   const ScheduleSpace space(o);
   ASSERT_EQ(space.size(), 26u);
-  SchedulePointExtras e;
+  ExtraVariableValues e;
   e.has_tee_height = true;
   e.tee_height_m = 0.07;
   const auto x = space.toVector(golfer::ActivationSchedule{}, e);

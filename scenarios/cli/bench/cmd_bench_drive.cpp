@@ -39,7 +39,7 @@ void benchDrive(const std::string& path, int repeats) {
   scenarios::DriveResult last;
   const std::string out = (std::filesystem::temp_directory_path() / "golfdrive_bench_drive").string();
   for (int i = 0; i < repeats; ++i) {
-    scenarios::DriveRig rig;
+    scenarios::DriveAtAddress rig;
     timeBest(address, [&] { rig = scenarios::prepareDrive(s.drive); });
     timeBest(drive, [&] { last = scenarios::simulateDrive(s.drive, rig); });
     std::ostringstream quiet;
