@@ -248,7 +248,7 @@ FeasibilityMonitor::FeasibilityMonitor(const GolferSystem& golfer, const BallWin
     throw InputError("feasibility ground_allowance_fraction must be in [0, 0.2]");
   validateWindow(window);
   // The public interface gives a const golfer; the monitor only reads it.
-  const GolferSystem::Impl& g = const_cast<GolferSystem&>(golfer).impl();
+  const GolferSystem::Impl& g = SystemInternals::of(golfer);
   Impl& m = *m_impl;
   m.geo = segmentGeometry(g, o);
   m.bodies = geomBodies(g);

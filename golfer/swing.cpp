@@ -202,7 +202,7 @@ SwingResult simulateSwing(const GolferParams& gp, const shaft::ClubModel& club,
 
 SwingResult simulateSwing(GolferSystem& golfer, const StepObserver& observer,
                           const SampleObserver& on_sample) {
-  GolferSystem::Impl& g = golfer.impl();
+  GolferSystem::Impl& g = SystemInternals::of(golfer);
   const SwingSettings& settings = g.settings;
   const ActivationSchedule& schedule = g.schedule;
   checkSettings(settings);

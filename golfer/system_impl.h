@@ -52,6 +52,13 @@ struct GolferSystem::Impl {
   const SimTK::MobilizedBody& slider() const { return bodies[kPelvisCarrier]; }
 };
 
+/// The module's own access to a GolferSystem's Simbody system (friend of
+/// GolferSystem): swing.cpp integrates it, feasibility.cpp reads it.
+struct SystemInternals {
+  static GolferSystem::Impl& of(GolferSystem& golfer) { return *golfer.m_impl; }
+  static const GolferSystem::Impl& of(const GolferSystem& golfer) { return *golfer.m_impl; }
+};
+
 /// Adds one TriggeredEventHandler per event to `g.system` (before topology).
 void addEventHandlers(GolferSystem& golfer, GolferSystem::Impl& g);
 
