@@ -46,7 +46,7 @@ std::vector<std::string> columnNames() {
     for (const char* a : {"x", "y", "z"}) c.push_back(std::string(p) + "_" + a + "_m");
     for (const char* a : {"x", "y", "z"}) c.push_back(std::string(p) + "_v" + a + "_mps");
   }
-  for (const char* n : {"clubhead_speed_mph", "loop_error_m", "kinetic_energy_J",
+  for (const char* n : {"clubhead_speed_mps", "loop_error_m", "kinetic_energy_J",
                         "potential_energy_J", "active_work_J", "passive_work_J"})
     c.push_back(n);
   return c;
@@ -64,7 +64,7 @@ std::vector<double> row(GolferSystem::Impl& g, const SimTK::State& s) {
   r.insert(r.end(), out.passive.begin(), out.passive.end());
   for (const Vec3& v : {g.gripPoint(s), g.gripVelocity(s), g.faceCentre(s), g.faceVelocity(s)})
     r.insert(r.end(), {v[0], v[1], v[2]});
-  r.push_back(units::mpsToMph(g.faceVelocity(s).norm()));
+  r.push_back(g.faceVelocity(s).norm());
   r.push_back(g.loopError(s));
   r.push_back(g.system.calcKineticEnergy(s));
   r.push_back(g.system.calcPotentialEnergy(s));

@@ -4,6 +4,8 @@
 /// 4.1.5), where it sits against the modal element's valid range, and its
 /// static equilibrium at address.
 
+#include <array>
+
 #include "shaft/club_model.h"
 
 namespace golfdrive::shaft {
@@ -51,5 +53,13 @@ ShaftRange shaftRange(const ClubBodies& bodies, const SimTK::State& state);
 /// backswing). `state` must hold the rest of the system's pose; the system
 /// is realised to Dynamics. No-op for a rigid club.
 void settleShaftAtRest(const ClubBodies& bodies, SimTK::State& state);
+
+/// The quasi-static tip coordinates (δy, θy, δz, θz; m and rad, beam.h) of
+/// `club` in `state` (realised to Acceleration): what the shaft would bend
+/// to if its modes were infinitely fast, loaded by gravity and the inertial
+/// load of the clamp's rigid motion. Against the modal coordinates it tells
+/// a deflection from load from one from ringing (golfdrive bench flexible).
+std::array<double, 4> quasiStaticTipCoordinates(const FlexibleClub& club, const ClubBodies& bodies,
+                                                const SimTK::State& state);
 
 }  // namespace golfdrive::shaft

@@ -1,6 +1,7 @@
 // The flexible club (shaft.h): grip body carried by the lead hand, the
 // clubhead on the modal shaft element from the trail-hand clamp, and the
 // shaft's distributed mass split exactly between the two (beam.h).
+#include <array>
 #include <cmath>
 
 #include "core/input_error.h"
@@ -131,6 +132,32 @@ ClubBodies FlexibleClub::addTo(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gen
   b.total_mass_kg = gripBodyMassInK().getMass() + m_tip.mass_kg + m_modal.addon_mass_kg;
   b.flexible_length_m = m_modal.flexible_length_m;
   return b;
+}
+
+// quasiStaticTipCoordinates (deflection.h): the head body (clubhead + the
+// shaft's modal add-on) loaded by gravity and by the inertial load of the
+// clamp's rigid motion,
+// F = m (g − a_rigid), at its CG; q = K⁻¹ Q with Q = (F⊥, F⊥·r_x) per
+// plane. What the shaft would bend to if its modes were infinitely fast.
+std::array<double, 4> quasiStaticTipCoordinates(const FlexibleClub& club, const ClubBodies& b,
+                                                const SimTK::State& st) {
+  const SimTK::MassProperties mp = club.headBodyMassInT();
+  const double L = club.modal().flexible_length_m;
+  const SimTK::Transform X_GripF = b.X_GripBody_LeadGrip * club.X_K_Clamp();
+  const SimTK::Vec3 p_F_cg = SimTK::Vec3(L, 0, 0) + mp.getMassCenter();
+  const SimTK::Vec3 a_G = b.grip.findStationAccelerationInGround(st, X_GripF * p_F_cg);
+  const SimTK::Rotation R_GF = b.grip.getBodyRotation(st) * X_GripF.R();
+  const SimTK::Vec3 F_F = ~R_GF * (mp.getMass() * (SimTK::Vec3(0, -9.81, 0) - a_G));
+  const double r_x = mp.getMassCenter()[0];
+  std::array<double, 4> q{};
+  for (int plane = 0; plane < 2; ++plane) {
+    const auto& K = plane == 0 ? club.modal().stiffness_y : club.modal().stiffness_z;
+    const double f = F_F[1 + plane], m = f * r_x;
+    const double det = K[0][0] * K[1][1] - K[0][1] * K[1][0];
+    q[2 * plane] = (K[1][1] * f - K[0][1] * m) / det;
+    q[2 * plane + 1] = (-K[1][0] * f + K[0][0] * m) / det;
+  }
+  return q;
 }
 
 }  // namespace golfdrive::shaft

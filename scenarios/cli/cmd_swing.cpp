@@ -64,7 +64,8 @@ void runSwing(const SwingOptions& o) {
   if (!pose.converged)
     throw InputError("the address pose did not converge (" + pose.status +
                      "); check the club length, tee height and golfer size");
-  const golfer::SwingResult r = golfer::simulateSwing(cfg.golfer, *club, pose, schedule, cfg.swing);
+  golfer::SwingResult r = golfer::simulateSwing(cfg.golfer, *club, pose, schedule, cfg.swing);
+  scenarios::swingTableInGolfUnits(r);
 
   std::filesystem::create_directories(o.out_dir);
   scenarios::writeFileAtomically(o.out_dir + "/swing.csv", scenarios::swingCsv(r));

@@ -148,6 +148,7 @@ DriveResult simulateDrive(const DriveSetup& setup, const DriveAtAddress& rig,
                                 run.result.flown ? &run.result.flight : nullptr);
   };
   r.swing = golfer::simulateSwing(system, on_step, on_sample);
+  swingTableInGolfUnits(r.swing);
   shaft.appendColumns(r.swing);
   r.feasibility = monitor.report();
   r.shaft_range = shaft.worstRange();

@@ -61,6 +61,11 @@ struct DriveSetup {
 /// The impact module's ball from the flight's ball (one ball per scenario).
 impact::Ball impactBall(const ballflight::BallProperties& ball);
 
+/// A swing's sample table with its golf-unit column: the golfer module
+/// writes clubhead_speed_mps (SI); results give clubhead_speed_mph
+/// (conventions.md). Every other column keeps its unit.
+void swingTableInGolfUnits(golfer::SwingResult& swing);
+
 /// The golfer at address with its club and the teed ball.
 struct DriveAtAddress {
   std::unique_ptr<shaft::ClubModel> club;

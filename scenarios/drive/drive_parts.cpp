@@ -72,6 +72,15 @@ void ShaftSampler::sample(const SimTK::State& s) {
   m_worst.within_valid_range = m_worst.within_valid_range && in_range;
 }
 
+void swingTableInGolfUnits(golfer::SwingResult& swing) {
+  // The golfer writes SI; conventions.md gives clubhead speed in mph.
+  const auto it = std::find(swing.columns.begin(), swing.columns.end(), "clubhead_speed_mps");
+  if (it == swing.columns.end()) return;
+  *it = "clubhead_speed_mph";
+  const auto c = static_cast<std::size_t>(it - swing.columns.begin());
+  for (auto& row : swing.rows) row[c] = units::mpsToMph(row[c]);
+}
+
 void ShaftSampler::appendColumns(golfer::SwingResult& swing) const {
   if (swing.columns.empty()) return;  // the swing kept no samples
   if (swing.rows.size() != m_samples.size())

@@ -8,6 +8,7 @@
 #include "core/input_error.h"
 #include "core/units.h"
 #include "golfer/golfer.h"
+#include "scenarios/drive/drive.h"
 #include "scenarios/io/drive_plots.h"
 #include "shaft/shaft.h"
 #include "../common/png_read.h"
@@ -24,7 +25,9 @@ const golfer::SwingResult& swing() {
     const golfer::AddressPose pose = golfer::solveAddress(params, *club, golfer::AddressOptions{});
     golfer::SwingSettings s;
     s.duration_s = 0.3;  // the start of the backswing is enough to draw
-    return golfer::simulateSwing(params, *club, pose, golfer::ActivationSchedule{}, s);
+    golfer::SwingResult swing = golfer::simulateSwing(params, *club, pose, golfer::ActivationSchedule{}, s);
+    swingTableInGolfUnits(swing);  // the table a drive's plots are drawn from
+    return swing;
   }();
   return r;
 }

@@ -1,7 +1,7 @@
 // golfdrive bench flexible: wall and CPU time of a 1.2 s golfer swing with
 // the flexible club on one core, against the same swing with the rigid
 // club: the step-size cost of the modal coordinates kept (five: two per
-// bending plane and the twist; shaft/modal_element.h). The best of
+// bending plane and the twist; shaft/club_model.h). The best of
 // --repeats runs is kept (wall time on a shared machine counts other jobs).
 #include <algorithm>
 #include <array>
@@ -14,7 +14,6 @@
 #include "core/units.h"
 #include "golfer/golfer.h"
 #include "scenarios/cli/commands.h"
-#include "shaft/modal_element.h"
 #include "shaft/shaft.h"
 
 namespace golfdrive::cli {
@@ -31,32 +30,6 @@ golfer::SwingResult bestOf(int repeats, const golfer::GolferParams& g, const sha
   return best;
 }
 
-// The quasi-static tip coordinates (δy, θy, δz, θz) of the modal model at
-// this instant: the head body (clubhead + the shaft's modal add-on) loaded
-// by gravity and by the inertial load of the clamp's rigid motion,
-// F = m (g − a_rigid), at its CG; q = K⁻¹ Q with Q = (F⊥, F⊥·r_x) per
-// plane. What the shaft would bend to if its modes were infinitely fast.
-std::array<double, 4> quasiStatic(const shaft::FlexibleClub& club, const shaft::ClubBodies& b,
-                                  const SimTK::State& st) {
-  const SimTK::MassProperties mp = club.headBodyMassInT();
-  const double L = club.modal().flexible_length_m;
-  const SimTK::Transform X_GripF = b.X_GripBody_LeadGrip * club.X_K_Clamp();
-  const SimTK::Vec3 p_F_cg = SimTK::Vec3(L, 0, 0) + mp.getMassCenter();
-  const SimTK::Vec3 a_G = b.grip.findStationAccelerationInGround(st, X_GripF * p_F_cg);
-  const SimTK::Rotation R_GF = b.grip.getBodyRotation(st) * X_GripF.R();
-  const SimTK::Vec3 F_F = ~R_GF * (mp.getMass() * (SimTK::Vec3(0, -9.81, 0) - a_G));
-  const double r_x = mp.getMassCenter()[0];
-  std::array<double, 4> q{};
-  for (int plane = 0; plane < 2; ++plane) {
-    const auto& K = plane == 0 ? club.modal().stiffness_y : club.modal().stiffness_z;
-    const double f = F_F[1 + plane], m = f * r_x;
-    const double det = K[0][0] * K[1][1] - K[0][1] * K[1][0];
-    q[2 * plane] = (K[1][1] * f - K[0][1] * m) / det;
-    q[2 * plane + 1] = (-K[1][0] * f + K[0][0] * m) / det;
-  }
-  return q;
-}
-
 // One flexible swing writing the modal coordinates and their quasi-static
 // counterparts at every step (mm, mrad): where the shaft's deflection
 // comes from (load or ringing).
@@ -68,7 +41,7 @@ void traceFlexible(const golfer::GolferParams& g, const shaft::FlexibleClub& clu
     const shaft::ClubBodies& b = gs.club();
     gs.system().realize(st, SimTK::Stage::Acceleration);
     const SimTK::Vector& q = b.head.getQAsVector(st);
-    const std::array<double, 4> qs = quasiStatic(club, b, st);
+    const std::array<double, 4> qs = shaft::quasiStaticTipCoordinates(club, b, st);
     out << st.getTime();
     for (int i = 0; i < 5; ++i) out << ',' << 1e3 * q[i];
     for (double v : qs) out << ',' << 1e3 * v;
