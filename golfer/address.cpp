@@ -149,7 +149,7 @@ public:
                           Ipopt::Number*, Ipopt::Index, bool, Ipopt::Number*) override {
     for (int c = 1; c < kNumCoords; ++c) x[c - 1] = m_guess.q[c];
     x[kH] = m_guess.pelvis_height_fraction;
-    const Vec3 l = toSimTK(m_guess.lead_shoulder_offset_m), t = toSimTK(m_guess.trail_shoulder_offset_m);
+    const Vec3 l = toSimTK(m_guess.lead_shoulder_offset_InTorso_m), t = toSimTK(m_guess.trail_shoulder_offset_InTorso_m);
     for (int k = 0; k < 3; ++k) {
       x[kLeadAdj + k] = l[k];
       x[kTrailAdj + k] = t[k];
@@ -342,16 +342,16 @@ AddressPose solveAddress(const GolferParams& gp, const shaft::ClubModel& club,
   const Evaluation e = problem->evaluate(x);
   pose.q = problem->coords(x);
   pose.pelvis_height_fraction = x[kH];
-  pose.lead_shoulder_offset_m = {x[kLeadAdj], x[kLeadAdj + 1], x[kLeadAdj + 2]};
-  pose.trail_shoulder_offset_m = {x[kTrailAdj], x[kTrailAdj + 1], x[kTrailAdj + 2]};
+  pose.lead_shoulder_offset_InTorso_m = {x[kLeadAdj], x[kLeadAdj + 1], x[kLeadAdj + 2]};
+  pose.trail_shoulder_offset_InTorso_m = {x[kTrailAdj], x[kTrailAdj + 1], x[kTrailAdj + 2]};
   // Hand-on-grip frames from the solved pose: the lead hand carries K where
   // it is; the trail hand's weld frame sits on the club's trail grip point.
   pose.X_LeadHand_K = toPlain(~e.X_GLeadHand * e.X_GK);
   pose.X_TrailHand_T =
       toPlain(~e.X_GTrailHand * e.X_GK * Transform(Vec3(0, -club.geometry().hand_spacing_m, 0)));
-  pose.face_centre_m = toPlain(e.face);
-  pose.butt_m = toPlain(e.butt);
-  pose.ball_centre_m = {o.ball_x_m, o.tee_height_m + o.ball_radius_m, e.face[2]};
+  pose.p_GFaceCentre_m = toPlain(e.face);
+  pose.p_GButt_m = toPlain(e.butt);
+  pose.p_GBallCentre_m = {o.ball_x_m, o.tee_height_m + o.ball_radius_m, e.face[2]};
   pose.lie_rad = e.lie;
   pose.shaft_lean_rad = e.lean;
   pose.cost = e.cost;

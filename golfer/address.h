@@ -54,11 +54,11 @@ struct PlainTransform {
 struct AddressPose {
   std::array<double, kNumCoords> q{};  ///< q[kPelvisX] = 0 by definition
   double pelvis_height_fraction = 0.5;
-  Vec3 lead_shoulder_offset_m, trail_shoulder_offset_m;  ///< in the torso frame
+  Vec3 lead_shoulder_offset_InTorso_m, trail_shoulder_offset_InTorso_m;  ///< shoulder offsets, torso frame
   PlainTransform X_LeadHand_K;   ///< club grip frame K in the lead hand
   PlainTransform X_TrailHand_T;  ///< trail grip frame in the trail hand
   // Results of the solve.
-  Vec3 face_centre_m, butt_m, ball_centre_m;  ///< in Ground
+  Vec3 p_GFaceCentre_m, p_GButt_m, p_GBallCentre_m;  ///< in Ground
   double lie_rad = 0, shaft_lean_rad = 0;     ///< shaft above XZ; lean + toward target
   double cost = 0, closure_error_m = 0, solve_time_s = 0;
   int iterations = 0;

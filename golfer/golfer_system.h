@@ -145,8 +145,8 @@ public:
   // for velocities): the clubhead frame H's origin (the face centre) and
   // the head's rigid-body state as the impact module takes it, for a
   // clubhead whose CG sits at p_HCg_InH (impact::Clubhead::p_HCg_InH).
-  Vec3 faceCentre(const SimTK::State& s) const;
-  Vec3 faceVelocity(const SimTK::State& s) const;
+  Vec3 faceCentreInGround(const SimTK::State& s) const;
+  Vec3 faceVelocityInGround(const SimTK::State& s) const;
   impact::HeadState headState(const SimTK::State& s, const Vec3& p_HCg_InH) const;
   /// R_GH alone, from a state realized to Position (event witnesses).
   impact::Rotation headRotation(const SimTK::State& s) const;

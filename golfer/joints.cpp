@@ -96,8 +96,8 @@ AddressPose table33Guess() {
   a.q[kLeadWristUlnRad] = -0.26;
   a.q[kTrailWristUlnRad] = -0.19;
   a.q[kTrailWristFlexExt] = -0.09;
-  a.lead_shoulder_offset_m = {0.0, 0.010, 0.020};
-  a.trail_shoulder_offset_m = {0.020, -0.030, -0.020};
+  a.lead_shoulder_offset_InTorso_m = {0.0, 0.010, 0.020};
+  a.trail_shoulder_offset_InTorso_m = {0.020, -0.030, -0.020};
   a.pelvis_height_fraction = 0.5;
   return a;
 }

@@ -62,9 +62,9 @@ std::vector<double> row(GolferSystem::Impl& g, const SimTK::State& s) {
   r.insert(r.end(), u.begin(), u.end());
   r.insert(r.end(), out.active.begin(), out.active.end());
   r.insert(r.end(), out.passive.begin(), out.passive.end());
-  for (const Vec3& v : {g.gripPoint(s), g.gripVelocity(s), g.faceCentre(s), g.faceVelocity(s)})
+  for (const Vec3& v : {g.gripPointInGround(s), g.gripVelocityInGround(s), g.faceCentreInGround(s), g.faceVelocityInGround(s)})
     r.insert(r.end(), {v[0], v[1], v[2]});
-  r.push_back(g.faceVelocity(s).norm());
+  r.push_back(g.faceVelocityInGround(s).norm());
   r.push_back(g.loopError(s));
   r.push_back(g.system.calcKineticEnergy(s));
   r.push_back(g.system.calcPotentialEnergy(s));
@@ -217,15 +217,15 @@ SwingResult simulateSwing(GolferSystem& golfer, const StepObserver& observer,
   g.system.realize(s, SimTK::Stage::Acceleration);
   r.energy_start_J = g.system.calcEnergy(s);
   CrossingTracker tracker;
-  tracker.p_address = g.faceCentre(s);
+  tracker.p_address = g.faceCentreInGround(s);
   tracker.downswing_start_s = std::min({schedule.pelvis_bs_off_s, schedule.torso_bs_off_s,
                                         schedule.shoulder_ds_on_s});
   const auto observe = [&](const SimTK::State& st) {
     g.system.realize(st, SimTK::Stage::Velocity);
     r.max_loop_error_m = std::max(r.max_loop_error_m, g.loopError(st));
-    const double speed = g.faceVelocity(st).norm();
+    const double speed = g.faceVelocityInGround(st).norm();
     r.peak_clubhead_speed_mps = std::max(r.peak_clubhead_speed_mps, speed);
-    tracker.onStep(st.getTime(), g.faceCentre(st), g.faceVelocity(st), r,
+    tracker.onStep(st.getTime(), g.faceCentreInGround(st), g.faceVelocityInGround(st), r,
                    g.slider().getOneQ(st, 0));
   };
   observe(s);

@@ -55,8 +55,8 @@ void build(GolferSystem& golfer, GolferSystem::Impl& g, const shaft::ClubModel& 
            const AddressPose& pose) {
   Adjustments adj;
   adj.pelvis_height_fraction = pose.pelvis_height_fraction;
-  adj.lead_shoulder_offset = toSimTK(pose.lead_shoulder_offset_m);
-  adj.trail_shoulder_offset = toSimTK(pose.trail_shoulder_offset_m);
+  adj.lead_shoulder_offset = toSimTK(pose.lead_shoulder_offset_InTorso_m);
+  adj.trail_shoulder_offset = toSimTK(pose.trail_shoulder_offset_InTorso_m);
   g.skeleton = buildSkeleton(g.params.body, adj);
   g.gens = generators(g.params.muscles, g.schedule);
 
@@ -136,16 +136,16 @@ double GolferSystem::Impl::loopError(const SimTK::State& s) const {
   const Vec3 b = club.grip.findStationLocationInGround(s, club.X_GripBody_TrailGrip.p());
   return (a - b).norm();
 }
-Vec3 GolferSystem::Impl::faceCentre(const SimTK::State& s) const {
+Vec3 GolferSystem::Impl::faceCentreInGround(const SimTK::State& s) const {
   return club.head.findStationLocationInGround(s, club.X_HeadBody_H.p());
 }
-Vec3 GolferSystem::Impl::faceVelocity(const SimTK::State& s) const {
+Vec3 GolferSystem::Impl::faceVelocityInGround(const SimTK::State& s) const {
   return club.head.findStationVelocityInGround(s, club.X_HeadBody_H.p());
 }
-Vec3 GolferSystem::Impl::gripPoint(const SimTK::State& s) const {
+Vec3 GolferSystem::Impl::gripPointInGround(const SimTK::State& s) const {
   return club.grip.findStationLocationInGround(s, club.X_GripBody_LeadGrip.p());
 }
-Vec3 GolferSystem::Impl::gripVelocity(const SimTK::State& s) const {
+Vec3 GolferSystem::Impl::gripVelocityInGround(const SimTK::State& s) const {
   return club.grip.findStationVelocityInGround(s, club.X_GripBody_LeadGrip.p());
 }
 
@@ -183,12 +183,12 @@ const AddressPose& GolferSystem::pose() const { return m_impl->pose; }
 const SwingSettings& GolferSystem::settings() const { return m_impl->settings; }
 const shaft::ClubModel& GolferSystem::clubModel() const { return *m_impl->club_model; }
 
-::golfdrive::Vec3 GolferSystem::faceCentre(const SimTK::State& s) const {
-  const Vec3 p = m_impl->faceCentre(s);
+::golfdrive::Vec3 GolferSystem::faceCentreInGround(const SimTK::State& s) const {
+  const Vec3 p = m_impl->faceCentreInGround(s);
   return {p[0], p[1], p[2]};
 }
-::golfdrive::Vec3 GolferSystem::faceVelocity(const SimTK::State& s) const {
-  const Vec3 v = m_impl->faceVelocity(s);
+::golfdrive::Vec3 GolferSystem::faceVelocityInGround(const SimTK::State& s) const {
+  const Vec3 v = m_impl->faceVelocityInGround(s);
   return {v[0], v[1], v[2]};
 }
 

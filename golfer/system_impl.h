@@ -45,10 +45,10 @@ struct GolferSystem::Impl {
   double passiveWork(const SimTK::State& s) const;
   /// Trail-hand weld separation at Position stage, m.
   double loopError(const SimTK::State& s) const;
-  SimTK::Vec3 faceCentre(const SimTK::State& s) const;
-  SimTK::Vec3 faceVelocity(const SimTK::State& s) const;
-  SimTK::Vec3 gripPoint(const SimTK::State& s) const;
-  SimTK::Vec3 gripVelocity(const SimTK::State& s) const;
+  SimTK::Vec3 faceCentreInGround(const SimTK::State& s) const;
+  SimTK::Vec3 faceVelocityInGround(const SimTK::State& s) const;
+  SimTK::Vec3 gripPointInGround(const SimTK::State& s) const;
+  SimTK::Vec3 gripVelocityInGround(const SimTK::State& s) const;
   const SimTK::MobilizedBody& slider() const { return bodies[kPelvisCarrier]; }
 };
 

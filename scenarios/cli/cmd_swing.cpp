@@ -39,10 +39,10 @@ nlohmann::json poseJson(const golfer::AddressPose& p) {
   const auto mm = [](const Vec3& v) {
     return nlohmann::json::array({units::mToMm(v.x), units::mToMm(v.y), units::mToMm(v.z)});
   };
-  j["lead_shoulder_offset_mm"] = mm(p.lead_shoulder_offset_m);
-  j["trail_shoulder_offset_mm"] = mm(p.trail_shoulder_offset_m);
-  j["face_centre_mm"] = mm(p.face_centre_m);
-  j["ball_centre_mm"] = mm(p.ball_centre_m);
+  j["lead_shoulder_offset_mm"] = mm(p.lead_shoulder_offset_InTorso_m);
+  j["trail_shoulder_offset_mm"] = mm(p.trail_shoulder_offset_InTorso_m);
+  j["face_centre_mm"] = mm(p.p_GFaceCentre_m);
+  j["ball_centre_mm"] = mm(p.p_GBallCentre_m);
   j["lie_deg"] = units::radToDeg(p.lie_rad);
   j["shaft_lean_deg"] = units::radToDeg(p.shaft_lean_rad);
   j["cost"] = p.cost;

@@ -33,7 +33,7 @@ DriveAtAddress prepareDrive(const DriveSetup& setup) {
   if (!rig.pose.converged)
     throw InputError("the address pose did not converge (" + rig.pose.status +
                      "); check the club length, tee length and golfer size");
-  rig.p_GBallCentre_m = rig.pose.ball_centre_m +
+  rig.p_GBallCentre_m = rig.pose.p_GBallCentre_m +
                         Vec3{setup.tee.ball_x_offset_m, 0.0, setup.tee.ball_z_offset_m};
   return rig;
 }
@@ -66,15 +66,15 @@ constexpr double kOutlineMargin = 1.5;   // × the face's half width / height
 
 double DriveInProgress::witness(const golfer::GolferSystem& g, const SimTK::State& s) const {
   if (impact_done) return 1.0;  // rising only: raises no further event
-  return impact::faceContact(head, g.headRotation(s), g.faceCentre(s), p_GBall, ball.radius_m).gap_m;
+  return impact::faceContact(head, g.headRotation(s), g.faceCentreInGround(s), p_GBall, ball.radius_m).gap_m;
 }
 
 bool DriveInProgress::onContact(const golfer::GolferSystem& g, SimTK::State& s) {
-  const impact::FaceContact c = impact::faceContact(head, g.headRotation(s), g.faceCentre(s),
+  const impact::FaceContact c = impact::faceContact(head, g.headRotation(s), g.faceCentreInGround(s),
                                                     p_GBall, ball.radius_m);
   const bool at_face = std::abs(c.toe_m) <= kOutlineMargin * head.face_half_width_m &&
                        std::abs(c.up_m) <= kOutlineMargin * head.face_half_height_m &&
-                       dot(c.n_InG, p_GBall - g.faceCentre(s)) > 0.0;
+                       dot(c.n_InG, p_GBall - g.faceCentreInGround(s)) > 0.0;
   if (!at_face) return false;  // the head swept past the ball elsewhere
   result.impact_gap_m = c.gap_m;
   impact::ImpactInput in;
@@ -86,7 +86,7 @@ bool DriveInProgress::onContact(const golfer::GolferSystem& g, SimTK::State& s) 
   result.impact_found = true;
   result.strike_on_face = result.impact.on_face;
   result.impact_time_s = s.getTime();
-  result.delivery = deliveryFromHead(in.head_state, head, g.faceVelocity(s));
+  result.delivery = deliveryFromHead(in.head_state, head, g.faceVelocityInGround(s));
   result.shaft_at_impact = shaft::shaftDeflection(g.club(), g.clubModel().geometry(),
                                                   shaft::toSimTK(head.p_HShaftTip_InH), s);
   impact_done = true;

@@ -42,7 +42,7 @@ inline double downswingStart_s(const golfer::ActivationSchedule& s) {
 /// impacts and where the drive's window points tee the ball.
 inline Vec3 ballCentreAtFaceCentre(const golfer::GolferSystem& g, const SimTK::State& s,
                                    const impact::Clubhead& head, double ball_radius_m) {
-  return g.faceCentre(s) + impact::faceCentreNormal(head, g.headRotation(s)) * ball_radius_m;
+  return g.faceCentreInGround(s) + impact::faceCentreNormal(head, g.headRotation(s)) * ball_radius_m;
 }
 
 /// Thesis Sec. 3.5.3's window around the teed ball for this rig.

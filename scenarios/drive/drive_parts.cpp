@@ -11,7 +11,7 @@ namespace golfdrive::scenarios {
 
 golfer::BallWindow ballWindow(const DriveSetup& setup, const DriveAtAddress& rig) {
   golfer::BallWindow w;
-  w.p_GFaceAtAddress_m = rig.pose.face_centre_m;
+  w.p_GFaceAtAddress_m = rig.pose.p_GFaceCentre_m;
   w.ball_centre_height_m = rig.p_GBallCentre_m.y;
   (void)setup;
   return w;
@@ -116,12 +116,12 @@ std::vector<WindowPoint> findWindowPoints(const DriveSetup& setup, const DriveAt
     return ballCentreAtFaceCentre(g, s, head, r).y - window.ball_centre_height_m;
   };
   crossing.on_event = [&](const golfer::GolferSystem& g, SimTK::State& s) {
-    const Vec3 p = g.faceCentre(s);
+    const Vec3 p = g.faceCentreInGround(s);
     if (!window.contains_xz(p)) return false;
     WindowPoint w;
     w.time_s = s.getTime();
     w.p_GFaceCentre_m = p;
-    w.v_GFaceCentre_mps = g.faceVelocity(s);
+    w.v_GFaceCentre_mps = g.faceVelocityInGround(s);
     w.n_face_InG = impact::faceCentreNormal(head, g.headRotation(s));
     const Vec3 ball = p + w.n_face_InG * r;
     w.ball_x_offset_m = ball.x - rig.p_GBallCentre_m.x + setup.tee.ball_x_offset_m;

@@ -99,8 +99,8 @@ struct SwingCost::Worker {
 void SwingCost::Worker::imposeImpact(const golfer::GolferSystem& golfer, const SimTK::State& s) {
   if (s.getTime() < downswing_start_s) return;
   const SwingOptimizationSetup& setup = owner->m_setup;
-  const Vec3 p_face = golfer.faceCentre(s);
-  if (!insideWindowXZ(p_face, owner->m_pose.face_centre_m, setup.window_forward_m,
+  const Vec3 p_face = golfer.faceCentreInGround(s);
+  if (!insideWindowXZ(p_face, owner->m_pose.p_GFaceCentre_m, setup.window_forward_m,
                       setup.window_half_width_m))
     return;
   ++result->window_points;
@@ -129,7 +129,7 @@ void SwingCost::Worker::imposeImpact(const golfer::GolferSystem& golfer, const S
     r.carry_yd = carry;
     r.offline_yd = offline;
     r.apex_yd = units::mToYd(flight.apex_m);
-    const Vec3 v = golfer.faceVelocity(s);
+    const Vec3 v = golfer.faceVelocityInGround(s);
     DeliveryNumbers& d = r.delivery;
     d.clubhead_speed_mps = norm(v);
     d.attack_angle_rad = std::atan2(v.y, std::hypot(v.x, v.z));
@@ -210,7 +210,7 @@ SwingEvaluation SwingCost::evaluate(const std::vector<double>& x_in, int worker,
     }
     w.system->setSchedule(schedule);
     golfer::BallWindow window;
-    window.p_GFaceAtAddress_m = m_pose.face_centre_m;
+    window.p_GFaceAtAddress_m = m_pose.p_GFaceCentre_m;
     window.forward_m = m_setup.window_forward_m;
     window.half_width_z_m = m_setup.window_half_width_m;
     window.ball_centre_height_m = w.ball_centre_height_m;

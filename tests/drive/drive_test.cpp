@@ -35,9 +35,9 @@ golfer::SwingEvent ballPlaneEvent() {
   golfer::SwingEvent plane;
   plane.direction = golfer::SwingEvent::Direction::Rising;
   plane.earliest_s = downswingStart_s(rigidSetup().schedule);
-  const double x0 = rig().pose.face_centre_m.x;
+  const double x0 = rig().pose.p_GFaceCentre_m.x;
   plane.witness = [x0](const golfer::GolferSystem& g, const SimTK::State& s) {
-    return g.faceCentre(s).x - x0;
+    return g.faceCentreInGround(s).x - x0;
   };
   return plane;
 }
@@ -57,8 +57,8 @@ const FaceAtPlane& faceAtPlane() {
     golfer::SwingEvent plane = ballPlaneEvent();
     plane.on_event = [&](const golfer::GolferSystem& g, SimTK::State& s) {
       out.time_s = s.getTime();
-      out.p_face = g.faceCentre(s);
-      out.v_face = g.faceVelocity(s);
+      out.p_face = g.faceCentreInGround(s);
+      out.v_face = g.faceVelocityInGround(s);
       out.n_face = impact::faceCentreNormal(head, g.headRotation(s));
       return true;
     };
@@ -156,7 +156,7 @@ TEST(ImpactImpulse, DoesTheWorkOfAnImpulseAndKeepsTheLoopClosed) {
   const SimTK::MultibodySystem& sys = mid.system();
   sys.realize(s, SimTK::Stage::Velocity);
   impact::ImpactResult blow;
-  blow.p_GContact = mid.faceCentre(s);
+  blow.p_GContact = mid.faceCentreInGround(s);
   blow.impulse_on_ball_InG = Vec3{2.0, 0.3, -0.4};  // N·s, a drive's order of magnitude
   const SimTK::MobilizedBody& head = mid.club().head;
   const SimTK::Vec3 station = head.findStationAtGroundPoint(s, shaft::toSimTK(blow.p_GContact));

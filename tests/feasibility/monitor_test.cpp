@@ -23,8 +23,8 @@ const shaft::RigidClub& club() { return test_support::defaultRigidClub(); }
 const AddressPose& address() { return test_support::defaultAddress(); }
 BallWindow windowOf(const AddressPose& p) {
   BallWindow w;
-  w.p_GFaceAtAddress_m = p.face_centre_m;
-  w.ball_centre_height_m = p.ball_centre_m.y;
+  w.p_GFaceAtAddress_m = p.p_GFaceCentre_m;
+  w.ball_centre_height_m = p.p_GBallCentre_m.y;
   return w;
 }
 // The downswing starts with the first downswing generator (swing.cpp's rule).

@@ -24,8 +24,8 @@ void expectGoodAddress(const AddressPose& p, const AddressOptions& o, double lie
   // (AddressOptions::lie_weight) gives way to it. 40-55 deg is the band a
   // driver's shaft makes with the ground at address when the hands hang
   // below the shoulders.
-  EXPECT_NEAR(p.face_centre_m.x, o.ball_x_m - o.ball_radius_m, 1e-3);
-  EXPECT_NEAR(p.face_centre_m.y, o.tee_height_m + o.ball_radius_m, 1e-3);
+  EXPECT_NEAR(p.p_GFaceCentre_m.x, o.ball_x_m - o.ball_radius_m, 1e-3);
+  EXPECT_NEAR(p.p_GFaceCentre_m.y, o.tee_height_m + o.ball_radius_m, 1e-3);
   EXPECT_LT(std::abs(p.shaft_lean_rad), units::degToRad(0.5));
   EXPECT_GT(p.lie_rad, units::degToRad(40.0));
   EXPECT_LT(p.lie_rad, std::min(lie_rad, units::degToRad(55.0)));
@@ -35,7 +35,7 @@ void expectGoodAddress(const AddressPose& p, const AddressOptions& o, double lie
     EXPECT_LE(p.q[c], jointTable()[c].max);
   }
   // Ipopt may sit on a bound within its bound relaxation (1e-8 relative).
-  EXPECT_LE(std::abs(p.lead_shoulder_offset_m.x), o.max_shoulder_adjust_m + 1e-7);
+  EXPECT_LE(std::abs(p.lead_shoulder_offset_InTorso_m.x), o.max_shoulder_adjust_m + 1e-7);
 }
 
 TEST(Address, ConvergesOverClubLengthAndTeeHeightGrid) {

@@ -36,12 +36,12 @@ struct PlaneEvent {
     e.direction = SwingEvent::Direction::Rising;
     e.earliest_s = earliest_s;
     e.witness = [this](const GolferSystem& g, const SimTK::State& s) {
-      return g.faceCentre(s).x - address_x_m;
+      return g.faceCentreInGround(s).x - address_x_m;
     };
     e.on_event = [this, stop](const GolferSystem& g, SimTK::State& s) {
       times_s.push_back(s.getTime());
-      witness_m.push_back(g.faceCentre(s).x - address_x_m);
-      speed_mps.push_back(norm(g.faceVelocity(s)));
+      witness_m.push_back(g.faceCentreInGround(s).x - address_x_m);
+      speed_mps.push_back(norm(g.faceVelocityInGround(s)));
       return stop;
     };
     return e;
@@ -51,7 +51,7 @@ struct PlaneEvent {
 TEST(SwingEvents, LocalisedToTheWindowAndAgreeingWithTheCrossing) {
   const ActivationSchedule schedule;
   PlaneEvent plane;
-  plane.address_x_m = address().face_centre_m.x;
+  plane.address_x_m = address().p_GFaceCentre_m.x;
   const double downswing = schedule.shoulder_ds_on_s;
   const SwingResult r = simulateSwing(GolferParams{}, club(), address(), schedule, quietSettings(),
                                       {}, {plane.event(downswing, false)});
@@ -72,7 +72,7 @@ TEST(SwingEvents, LocalisedToTheWindowAndAgreeingWithTheCrossing) {
 TEST(SwingEvents, AHandlerCanEndTheSwing) {
   const ActivationSchedule schedule;
   PlaneEvent plane;
-  plane.address_x_m = address().face_centre_m.x;
+  plane.address_x_m = address().p_GFaceCentre_m.x;
   const SwingResult r = simulateSwing(GolferParams{}, club(), address(), schedule, quietSettings(),
                                       {}, {plane.event(schedule.shoulder_ds_on_s, true)});
   ASSERT_EQ(plane.times_s.size(), 1u);
@@ -82,7 +82,7 @@ TEST(SwingEvents, AHandlerCanEndTheSwing) {
 
 TEST(SwingEvents, EventsBeforeTheEarliestTimeAreIgnored) {
   PlaneEvent plane;
-  plane.address_x_m = address().face_centre_m.x;
+  plane.address_x_m = address().p_GFaceCentre_m.x;
   // Earliest after the swing: nothing is handed over.
   simulateSwing(GolferParams{}, club(), address(), ActivationSchedule{}, quietSettings(), {},
                 {plane.event(5.0, true)});
@@ -115,7 +115,7 @@ TEST(HeadState, CgStationMovesWithTheFaceCentreAsARigidBody) {
   const impact::Clubhead head;
   const impact::HeadState h = g.headState(s, head.p_HCg_InH);
   // CG = face centre + R_GH · p_HCg (frame H's definition in impact.h).
-  const Vec3 p = g.faceCentre(s) + h.R_GH.apply(head.p_HCg_InH);
+  const Vec3 p = g.faceCentreInGround(s) + h.R_GH.apply(head.p_HCg_InH);
   EXPECT_NEAR(norm(p - h.p_GCg), 0.0, 1e-12);
   // At address (at rest) nothing moves.
   EXPECT_NEAR(norm(h.v_GCg_InG), 0.0, 1e-12);

@@ -316,7 +316,7 @@ TEST(Address, ConvergesForShortAndTallGolfers) {
     const AddressPose p = solveAddress(g, club(), AddressOptions{});
     EXPECT_TRUE(p.converged) << p.status;
     EXPECT_LE(p.closure_error_m, 1e-9);
-    EXPECT_NEAR(p.face_centre_m.y, AddressOptions{}.tee_height_m + AddressOptions{}.ball_radius_m, 1e-3);
+    EXPECT_NEAR(p.p_GFaceCentre_m.y, AddressOptions{}.tee_height_m + AddressOptions{}.ball_radius_m, 1e-3);
   }
 }
 
@@ -341,7 +341,7 @@ TEST(Swing, AnObserverCanEndTheSwingAtAnEvent) {
   // its address X (during the backswing).
   SwingSettings s;
   s.sample_interval_s = 0.01;
-  const double x0 = address().face_centre_m.x;
+  const double x0 = address().p_GFaceCentre_m.x;
   const SwingResult r = simulateSwing(
       GolferParams{}, club(), address(), ActivationSchedule{}, s,
       [x0](const GolferSystem& g, const SimTK::State& st) {

@@ -58,7 +58,7 @@ const RecordedSwing& swing() {
     golfer::SwingSettings settings;
     settings.duration_s = 0.4;
     settings.sample_interval_s = -1;  // no CSV rows: frames come from the observer
-    const Vec3 b = pose.ball_centre_m;
+    const Vec3 b = pose.p_GBallCentre_m;
     out.ball_centre = SimTK::Vec3(b.x, b.y, b.z);
     const double r = golfer::AddressOptions{}.ball_radius_m;
     const std::vector<SimTK::DecorativeGeometry> ball_and_tee = {

@@ -22,8 +22,8 @@ using Clock = std::chrono::steady_clock;
 
 golfer::BallWindow windowOf(const golfer::AddressPose& p) {
   golfer::BallWindow w;
-  w.p_GFaceAtAddress_m = p.face_centre_m;
-  w.ball_centre_height_m = p.ball_centre_m.y;
+  w.p_GFaceAtAddress_m = p.p_GFaceCentre_m;
+  w.ball_centre_height_m = p.p_GBallCentre_m.y;
   return w;
 }
 
