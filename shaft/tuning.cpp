@@ -106,11 +106,11 @@ ShaftDeflection atImpact(const MeasuredSwing& s, const std::vector<ShaftDeflecti
 }
 
 // Mean and standard deviation of absolute errors.
-void meanAndSd(const std::vector<double>& v, double scale, double& mean, double& sd) {
+void meanAndSd(const std::vector<double>& v, double& mean, double& sd) {
   mean = sd = 0.0;
   if (v.empty()) return;
-  for (double x : v) mean += scale * x / v.size();
-  for (double x : v) sd += (scale * x - mean) * (scale * x - mean) / v.size();
+  for (double x : v) mean += x / v.size();
+  for (double x : v) sd += (x - mean) * (x - mean) / v.size();
   sd = std::sqrt(sd);
 }
 
@@ -131,9 +131,9 @@ DeflectionError impactMae(const ClubDescription& d, const std::vector<MeasuredSw
     if (swings[which[k]].has_twist) twist.push_back(err[k].twist_rad);
   }
   DeflectionError e;
-  meanAndSd(toe, 1e3, e.toe_down_mm, e.toe_down_sd_mm);
-  meanAndSd(lead, 1e3, e.lead_mm, e.lead_sd_mm);
-  meanAndSd(twist, 180.0 / SimTK::Pi, e.twist_deg, e.twist_sd_deg);
+  meanAndSd(toe, e.toe_down_m, e.toe_down_sd_m);
+  meanAndSd(lead, e.lead_m, e.lead_sd_m);
+  meanAndSd(twist, e.twist_rad, e.twist_sd_rad);
   e.twist_swings = twist.size();
   return e;
 }

@@ -35,8 +35,8 @@ struct ShaftTuningOptions {
 /// and the standard deviation of the absolute errors (thesis Table 4.3
 /// gives MAE ± SD). Twist over the swings that carry it (twist_swings).
 struct DeflectionError {
-  double toe_down_mm = 0.0, lead_mm = 0.0, twist_deg = 0.0;
-  double toe_down_sd_mm = 0.0, lead_sd_mm = 0.0, twist_sd_deg = 0.0;
+  double toe_down_m = 0.0, lead_m = 0.0, twist_rad = 0.0;
+  double toe_down_sd_m = 0.0, lead_sd_m = 0.0, twist_sd_rad = 0.0;
   std::size_t twist_swings = 0;
 };
 

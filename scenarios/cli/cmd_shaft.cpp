@@ -113,10 +113,11 @@ struct TuneOptions {
 };
 
 nlohmann::json errorJson(const shaft::DeflectionError& e) {
-  nlohmann::json j = {{"toe_down_mm", e.toe_down_mm}, {"toe_down_sd_mm", e.toe_down_sd_mm},
-                      {"lead_mm", e.lead_mm}, {"lead_sd_mm", e.lead_sd_mm}};
-  j["twist_deg"] = e.twist_swings ? nlohmann::json(e.twist_deg) : nlohmann::json(nullptr);
-  j["twist_sd_deg"] = e.twist_swings ? nlohmann::json(e.twist_sd_deg) : nlohmann::json(nullptr);
+  using units::mToMm, units::radToDeg;
+  nlohmann::json j = {{"toe_down_mm", mToMm(e.toe_down_m)}, {"toe_down_sd_mm", mToMm(e.toe_down_sd_m)},
+                      {"lead_mm", mToMm(e.lead_m)}, {"lead_sd_mm", mToMm(e.lead_sd_m)}};
+  j["twist_deg"] = e.twist_swings ? nlohmann::json(radToDeg(e.twist_rad)) : nlohmann::json(nullptr);
+  j["twist_sd_deg"] = e.twist_swings ? nlohmann::json(radToDeg(e.twist_sd_rad)) : nlohmann::json(nullptr);
   return j;
 }
 
@@ -124,9 +125,11 @@ nlohmann::json cubicJson(const shaft::Cubic& c) { return {c.c0, c.c1, c.c2, c.c3
 
 void printErrorRow(const char* label, const shaft::DeflectionError& e) {
   char twist[48] = "      -";
-  if (e.twist_swings) std::snprintf(twist, sizeof twist, "%6.2f ± %-5.2f", e.twist_deg, e.twist_sd_deg);
-  std::printf("  %-18s %7.2f ± %-6.2f %7.2f ± %-6.2f %s\n", label, e.toe_down_mm, e.toe_down_sd_mm, e.lead_mm,
-              e.lead_sd_mm, twist);
+  using units::mToMm, units::radToDeg;
+  if (e.twist_swings)
+    std::snprintf(twist, sizeof twist, "%6.2f ± %-5.2f", radToDeg(e.twist_rad), radToDeg(e.twist_sd_rad));
+  std::printf("  %-18s %7.2f ± %-6.2f %7.2f ± %-6.2f %s\n", label, mToMm(e.toe_down_m), mToMm(e.toe_down_sd_m),
+              mToMm(e.lead_m), mToMm(e.lead_sd_m), twist);
 }
 
 // Fits EI(x), GJ and damping of the start club to the measured swings

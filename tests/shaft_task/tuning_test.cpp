@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "core/units.h"
 #include "scenarios/tasks/shaft_task.h"
 #include "shaft/shaft.h"
 
@@ -51,15 +52,17 @@ void runTuning(int swings, int iterations, int threads, double ei_tolerance) {
   const auto r = golfdrive::shaft::tuneShaft(start, data, o);
   std::printf("tuning: %zu train, %zu test swings, %d iterations, %d simulations\n", r.train.size(), r.test.size(),
               r.iterations, r.simulations);
+  using golfdrive::units::mToMm, golfdrive::units::radToDeg;
   std::printf("  impact MAE test: toe-down %.3f mm, lead %.3f mm, twist %.3f deg (start club: %.2f, %.2f, %.2f)\n",
-              r.test_mae.toe_down_mm, r.test_mae.lead_mm, r.test_mae.twist_deg, r.start_test_mae.toe_down_mm,
-              r.start_test_mae.lead_mm, r.start_test_mae.twist_deg);
-  std::printf("  impact MAE train: toe-down %.3f mm, lead %.3f mm, twist %.3f deg\n", r.train_mae.toe_down_mm,
-              r.train_mae.lead_mm, r.train_mae.twist_deg);
-  EXPECT_LE(r.test_mae.toe_down_mm, 2.0);
-  EXPECT_LE(r.test_mae.lead_mm, 2.0);
+              mToMm(r.test_mae.toe_down_m), mToMm(r.test_mae.lead_m), radToDeg(r.test_mae.twist_rad),
+              mToMm(r.start_test_mae.toe_down_m), mToMm(r.start_test_mae.lead_m),
+              radToDeg(r.start_test_mae.twist_rad));
+  std::printf("  impact MAE train: toe-down %.3f mm, lead %.3f mm, twist %.3f deg\n", mToMm(r.train_mae.toe_down_m),
+              mToMm(r.train_mae.lead_m), radToDeg(r.train_mae.twist_rad));
+  EXPECT_LE(r.test_mae.toe_down_m, 2e-3);
+  EXPECT_LE(r.test_mae.lead_m, 2e-3);
   // The fit has something to recover: the start club is off by more.
-  EXPECT_GT(std::max(r.start_test_mae.toe_down_mm, r.start_test_mae.lead_mm), 2.0);
+  EXPECT_GT(std::max(r.start_test_mae.toe_down_m, r.start_test_mae.lead_m), 2e-3);
   const double L = golfdrive::shaft::installedShaftLength_m(start);
   const double clamp = start.lead_grip_from_butt_m + start.hand_spacing_m;
   double worst = 0.0;
