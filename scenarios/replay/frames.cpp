@@ -1,4 +1,4 @@
-// Replay frames (replay_render.h): fixed cameras framed on the golfer and
+// Replay frames (render.h): fixed cameras framed on the golfer and
 // ball, PNGs per view, MP4s with ffmpeg when it is installed.
 #include <Simbody.h>
 

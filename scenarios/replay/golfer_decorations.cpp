@@ -1,4 +1,4 @@
-// Club geometry for replays (replay_golfer.h), in the clubhead frame H of
+// Club geometry for replays (golfer_decorations.h), in the clubhead frame H of
 // impact/impact.h: x out of the face toward the target, y up, z toward the toe.
 #include "scenarios/replay/golfer_decorations.h"
 

@@ -1,4 +1,4 @@
-// Headless frames from Simbody decorations (replay_render.h): every
+// Headless frames from Simbody decorations (render.h): every
 // DecorativeGeometry kind drawn with fixed-function OpenGL into an OSMesa
 // buffer. Simbody's conventions: cylinders lie along y, circles and tori in
 // the x–y plane; a decoration's pose in Ground is the body's transform

@@ -41,7 +41,7 @@ public:
                   const Camera& camera,
                   const std::vector<SimTK::DecorativeGeometry>& extra_InG) const;
   /// Decorations placed in Ground with no system (their body ids are
-  /// ignored), e.g. a replay frame's (replay.h toDecorations).
+  /// ignored), e.g. a replay frame's (capture.h toDecorations).
   RgbImage render(const std::vector<SimTK::DecorativeGeometry>& geometry_InG,
                   const Camera& camera) const;
 

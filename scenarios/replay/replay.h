@@ -10,7 +10,7 @@
 ///
 ///     ReplayRecorder rec;                       // 240 Hz, 2 kHz within ±20 ms of impact
 ///     ... at every sample (state realized to Position or further):
-///         extras = {ball, tee, trajectory line} + clubReplayGeometry(golfer, state);  // replay_golfer.h
+///         extras = {ball, tee, trajectory line} + clubReplayGeometry(golfer, state);  // golfer_decorations.h
 ///         rec.addFrame(golfer.system(), state, extras);
 ///     rec.setEventTime(t_impact_s);             // once known (any time before write)
 ///     rec.write(dir + "/" + kReplayFileName);

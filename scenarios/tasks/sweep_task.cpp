@@ -53,7 +53,7 @@ std::optional<double> elementAt(const json& j, const std::string& key, std::size
 }
 
 // The key numbers of a variant's results.json, which a simulate run
-// (drive_report.h) and an optimize run (optimize_task.h) both write.
+// (simulate_task.h) and an optimize run (optimize_task.h) both write.
 std::vector<std::optional<double>> keyNumbersOf(const std::string& results_path) {
   std::ifstream in(results_path);
   const json j = json::parse(in);
