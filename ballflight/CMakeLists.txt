@@ -3,5 +3,6 @@
 add_library(golfdrive_ballflight STATIC
   atmosphere.cpp
   flight.cpp
-  models.cpp)
+  models.cpp
+  extensions.cpp)
 target_link_libraries(golfdrive_ballflight PUBLIC golfdrive_core)

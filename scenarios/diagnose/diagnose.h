@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "ballflight/ballflight.h"
+#include "core/extension.h"
 #include "core/launch.h"
 #include "impact/impact.h"
 #include "scenarios/io/shot_csv.h"
@@ -40,13 +41,8 @@ namespace golfdrive::scenarios {
 /// toe_mm, up_mm), the launch columns out.
 enum class DataKind { BallFlight, Impact };
 
-/// One fitted parameter of a candidate extension, in the units of its key.
-struct CandidateParameter {
-  std::string key;           ///< e.g. "wind_x_mps" (unit in the name)
-  double baseline = 0.0;     ///< the value at which the extension has no effect
-  double lower = 0.0, upper = 0.0;
-  double difference_step = 1e-4;   ///< forward-difference step for the Jacobian
-};
+/// One fitted parameter of a candidate extension (core/extension.h).
+using CandidateParameter = ExtensionParameter;
 
 /// A named physical model extension: its parameters and how they change
 /// the model of its data kind. Ball flight: `apply` changes a shot's flight
@@ -62,9 +58,7 @@ struct Candidate {
   std::function<void(const double* values, impact::Clubhead& head)> apply_to_head;
 };
 
-/// Adds a candidate to the catalog (names must be unique; throws otherwise).
-void registerCandidate(Candidate candidate);
-/// The catalog in registration order (the ball-flight candidates first).
+/// The catalog: ballflight/'s extensions, then impact/'s, in their order.
 const std::vector<Candidate>& candidateCatalog();
 /// The catalog entries for one kind of data.
 std::vector<const Candidate*> candidatesFor(DataKind kind);
