@@ -3,7 +3,10 @@
 // the carry (so a fit can see it), and names and keys are unique.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
+
+#include "../common/extension_checks.h"
 
 #include "ballflight/extensions.h"
 #include "core/units.h"
@@ -11,13 +14,9 @@
 namespace golfdrive::ballflight {
 namespace {
 
+// 160 mph, 12 deg up, straight at the target, 2500 rpm back, 300 rpm side.
 LaunchConditions drive() {
-  LaunchConditions l;
-  l.ball_speed_mps = units::mphToMps(160.0);
-  l.launch_angle_rad = units::degToRad(12.0);
-  l.backspin_radps = units::rpmToRadps(2500.0);
-  l.sidespin_radps = units::rpmToRadps(300.0);
-  return l;
+  return {units::mphToMps(160.0), units::degToRad(12.0), 0.0, units::rpmToRadps(2500.0), units::rpmToRadps(300.0)};
 }
 
 FlightResult flyWith(const FlightExtension& e, const std::vector<double>& values) {
@@ -27,37 +26,22 @@ FlightResult flyWith(const FlightExtension& e, const std::vector<double>& values
   return fly(p, standAloneStart(l, p.ball));
 }
 
-std::vector<double> baselines(const FlightExtension& e) {
-  std::vector<double> v;
-  for (const auto& q : e.parameters) v.push_back(q.baseline);
-  return v;
-}
-
 TEST(FlightExtensions, BaselineChangesNothingAndTheBoundsMoveTheBall) {
   const FlightParams plain;
   const FlightResult reference = fly(plain, standAloneStart(drive(), plain.ball));
-  std::set<std::string> names, keys;
+  test_support::SeenNames seen;
   ASSERT_FALSE(flightExtensions().empty());
   for (const auto& e : flightExtensions()) {
-    EXPECT_TRUE(names.insert(e.name).second) << e.name;
-    const std::vector<double> base = baselines(e);
+    test_support::expectWellFormed(e.name, e.parameters, seen);
     // Exactly the plain model: the baseline is the model itself.
-    const FlightResult at_base = flyWith(e, base);
-    EXPECT_EQ(at_base.carry_m, reference.carry_m) << e.name;
-    EXPECT_EQ(at_base.offline_m, reference.offline_m) << e.name;
+    const FlightResult at_base = flyWith(e, test_support::baselineValues(e.parameters));
+    EXPECT_TRUE(at_base.carry_m == reference.carry_m && at_base.offline_m == reference.offline_m) << e.name;
+    // Half-way to a bound the landing point moves by more than 1 cm: a
+    // parameter the flight cannot feel could not be fitted.
     for (std::size_t k = 0; k < e.parameters.size(); ++k) {
-      const ExtensionParameter& q = e.parameters[k];
-      EXPECT_TRUE(keys.insert(q.key).second) << q.key;
-      EXPECT_LT(q.lower, q.baseline) << q.key;
-      EXPECT_GT(q.upper, q.baseline) << q.key;
-      EXPECT_GT(q.difference_step, 0.0) << q.key;
-      // Half-way to a bound the landing point moves by more than 1 cm: a
-      // parameter the flight cannot feel could not be fitted.
-      std::vector<double> v = base;
-      v[k] = 0.5 * (q.baseline + q.upper);
-      const FlightResult moved = flyWith(e, v);
-      const double dx = moved.carry_m - reference.carry_m, dz = moved.offline_m - reference.offline_m;
-      EXPECT_GT(dx * dx + dz * dz, 1e-4) << q.key;
+      const FlightResult moved = flyWith(e, test_support::halfwayToUpper(e.parameters, k));
+      EXPECT_GT(std::hypot(moved.carry_m - reference.carry_m, moved.offline_m - reference.offline_m), 0.01)
+          << e.parameters[k].key;
     }
   }
 }

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <set>
 
+#include "../common/extension_checks.h"
+
 #include "core/units.h"
 #include "impact/extensions.h"
 
@@ -33,31 +35,25 @@ LaunchConditions launchWith(const HeadExtension& e, const std::vector<double>& v
 TEST(HeadExtensions, BaselineChangesNothingAndTheBoundsMoveTheLaunch) {
   const LaunchConditions reference =
       impactFromDelivery(delivery(), Clubhead{}, Ball{}, impactModel(kDefaultImpactModel)).launch;
-  std::set<std::string> names, keys;
+  test_support::SeenNames seen;
   ASSERT_FALSE(headExtensions().empty());
   for (const auto& e : headExtensions()) {
-    EXPECT_TRUE(names.insert(e.name).second) << e.name;
-    std::vector<double> base;
-    for (const auto& q : e.parameters) base.push_back(q.baseline);
-    const LaunchConditions at_base = launchWith(e, base);
+    test_support::expectWellFormed(e.name, e.parameters, seen);
     // The baseline is the default head, to the last bit: mm keys converted
     // to m and back must return the same double.
-    EXPECT_EQ(at_base.ball_speed_mps, reference.ball_speed_mps) << e.name;
-    EXPECT_EQ(at_base.backspin_radps, reference.backspin_radps) << e.name;
-    EXPECT_EQ(at_base.sidespin_radps, reference.sidespin_radps) << e.name;
+    const LaunchConditions at_base = launchWith(e, test_support::baselineValues(e.parameters));
+    EXPECT_TRUE(at_base.ball_speed_mps == reference.ball_speed_mps &&
+                at_base.backspin_radps == reference.backspin_radps &&
+                at_base.sidespin_radps == reference.sidespin_radps)
+        << e.name;
+    // Half-way to a bound some launch number moves by more than 0.01 % of
+    // its value or 1 rpm: a parameter the launch cannot feel could not be fitted.
     for (std::size_t k = 0; k < e.parameters.size(); ++k) {
-      const ExtensionParameter& q = e.parameters[k];
-      EXPECT_TRUE(keys.insert(q.key).second) << q.key;
-      EXPECT_LT(q.lower, q.baseline) << q.key;
-      EXPECT_GT(q.upper, q.baseline) << q.key;
-      std::vector<double> v = base;
-      v[k] = 0.5 * (q.baseline + q.upper);
-      const LaunchConditions moved = launchWith(e, v);
-      // Some launch number moves by more than 0.01 % of its value or 1 rpm.
+      const LaunchConditions moved = launchWith(e, test_support::halfwayToUpper(e.parameters, k));
       const bool speed = std::fabs(moved.ball_speed_mps - reference.ball_speed_mps) > 1e-4 * reference.ball_speed_mps;
       const bool spin = std::fabs(moved.backspin_radps - reference.backspin_radps) > units::rpmToRadps(1.0) ||
                         std::fabs(moved.sidespin_radps - reference.sidespin_radps) > units::rpmToRadps(1.0);
-      EXPECT_TRUE(speed || spin) << q.key;
+      EXPECT_TRUE(speed || spin) << e.parameters[k].key;
     }
   }
 }
