@@ -1,8 +1,11 @@
 // Reading golfer and schedule YAML (golfer_config.h).
 #include "scenarios/config/golfer_config.h"
 
+#include <stdexcept>
+
 #include "core/input_error.h"
 #include "core/units.h"
+#include "scenarios/drive/schedule_space.h"
 
 namespace golfdrive::scenarios {
 
@@ -98,53 +101,22 @@ GolferConfig loadGolferFile(const std::string& path) {
 }
 
 golfer::ActivationSchedule readSchedule(const YamlMap& r) {
+  // Table 3.4's keys and sequencing come from the schedule space, the one
+  // list of them; a file's times may be anywhere in [0, 5] s (the
+  // optimisation's bounds are the space's own).
   golfer::ActivationSchedule s;
   const Range t{0.0, 5.0}, ratio{0.05, 20.0};
-  s.pelvis_bs_off_s = r.number("pelvis_bs_off_s", t);
-  s.pelvis_ds_off_s = r.number("pelvis_ds_off_s", t);
-  s.torso_bs_off_s = r.number("torso_bs_off_s", t);
-  s.torso_ds_off_s = r.number("torso_ds_off_s", t);
-  s.shoulder_bs_off_s = r.number("shoulder_bs_off_s", t);
-  s.shoulder_ds_on_s = r.number("shoulder_ds_on_s", t);
-  s.shoulder_ds_off_s = r.number("shoulder_ds_off_s", t);
-  s.elbow_bs_on_s = r.number("elbow_bs_on_s", t);
-  s.elbow_bs_off_s = r.number("elbow_bs_off_s", t);
-  s.elbow_ds_on_s = r.number("elbow_ds_on_s", t);
-  s.elbow_ds_off_s = r.number("elbow_ds_off_s", t);
-  s.forearm_bs_on_s = r.number("forearm_bs_on_s", t);
-  s.forearm_bs_off_s = r.number("forearm_bs_off_s", t);
-  s.forearm_ds_on_s = r.number("forearm_ds_on_s", t);
-  s.forearm_ds_off_s = r.number("forearm_ds_off_s", t);
-  s.wrist_bs_on_s = r.number("wrist_bs_on_s", t);
-  s.wrist_bs_off_s = r.number("wrist_bs_off_s", t);
-  s.wrist_ds_on_s = r.number("wrist_ds_on_s", t);
-  s.wrist_ds_off_s = r.number("wrist_ds_off_s", t);
-  s.lead_ratio_bs = r.number("lead_ratio_bs", ratio);
-  s.lead_ratio_ds = r.number("lead_ratio_ds", ratio);
-  s.trail_ratio_bs = r.number("trail_ratio_bs", ratio);
-  s.trail_ratio_ds = r.number("trail_ratio_ds", ratio);
-  s.pelvis_mfg_on_s = r.number("pelvis_mfg_on_s", t);
-  s.pelvis_mfg_off_s = r.number("pelvis_mfg_off_s", t);
-  // Table 3.4's sequencing: each generator switches on before it switches
-  // off, and no downswing generator starts before its backswing one.
-  const auto order = [&](const char* a_key, double a, const char* b_key, double b) {
-    if (a > b) r.fail(b_key, std::string("must not be earlier than ") + a_key);
+  const std::vector<ScheduleKey> keys = scheduleKeys();
+  for (const ScheduleKey& k : keys) s.*(k.member) = r.number(k.name, k.is_time ? t : ratio);
+  // Each generator switches on before it switches off, and no downswing
+  // generator starts before its backswing one.
+  const auto valueOf = [&](const char* name) {
+    for (const ScheduleKey& k : keys)
+      if (std::string(k.name) == name) return s.*(k.member);
+    throw std::logic_error(std::string("sequencing pair names no schedule key: ") + name);
   };
-  order("pelvis_bs_off_s", s.pelvis_bs_off_s, "pelvis_ds_off_s", s.pelvis_ds_off_s);
-  order("torso_bs_off_s", s.torso_bs_off_s, "torso_ds_off_s", s.torso_ds_off_s);
-  order("shoulder_bs_off_s", s.shoulder_bs_off_s, "shoulder_ds_on_s", s.shoulder_ds_on_s);
-  order("shoulder_ds_on_s", s.shoulder_ds_on_s, "shoulder_ds_off_s", s.shoulder_ds_off_s);
-  for (const auto& [name, on_bs, off_bs, on_ds, off_ds] :
-       {std::tuple{"elbow", s.elbow_bs_on_s, s.elbow_bs_off_s, s.elbow_ds_on_s, s.elbow_ds_off_s},
-        std::tuple{"forearm", s.forearm_bs_on_s, s.forearm_bs_off_s, s.forearm_ds_on_s,
-                   s.forearm_ds_off_s},
-        std::tuple{"wrist", s.wrist_bs_on_s, s.wrist_bs_off_s, s.wrist_ds_on_s, s.wrist_ds_off_s}}) {
-    const std::string n(name);
-    order((n + "_bs_on_s").c_str(), on_bs, (n + "_bs_off_s").c_str(), off_bs);
-    order((n + "_bs_on_s").c_str(), on_bs, (n + "_ds_on_s").c_str(), on_ds);
-    order((n + "_ds_on_s").c_str(), on_ds, (n + "_ds_off_s").c_str(), off_ds);
-  }
-  order("pelvis_mfg_on_s", s.pelvis_mfg_on_s, "pelvis_mfg_off_s", s.pelvis_mfg_off_s);
+  for (const auto& [earlier, later] : sequencingPairs())
+    if (valueOf(earlier) > valueOf(later)) r.fail(later, std::string("must not be earlier than ") + earlier);
   r.finish();
   return s;
 }

@@ -71,6 +71,18 @@ const char* const kPairs[][2] = {
 
 }  // namespace
 
+std::vector<ScheduleKey> scheduleKeys() {
+  std::vector<ScheduleKey> keys;
+  for (const Field& f : kFields) keys.push_back({f.name, f.member, f.is_time});
+  return keys;
+}
+
+std::vector<std::pair<const char*, const char*>> sequencingPairs() {
+  std::vector<std::pair<const char*, const char*>> pairs;
+  for (const auto& p : kPairs) pairs.emplace_back(p[0], p[1]);
+  return pairs;
+}
+
 ScheduleSpace::ScheduleSpace(const ScheduleSpaceOptions& options) : m_options(options) {
   if (!(options.t_sim_s > 0.0)) throw std::invalid_argument("ScheduleSpace: t_sim must be positive");
   for (const Field& f : kFields) {

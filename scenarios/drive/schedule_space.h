@@ -16,6 +16,7 @@
 /// plateau.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "golfer/golfer.h"
@@ -39,6 +40,21 @@ struct ExtraVariableValues {
   bool has_tee_height = false;
   double tee_height_m = 0.0;
 };
+
+/// One of Table 3.4's 25 schedule keys: the schedule file's key, its
+/// ActivationSchedule member, and whether it is a time (s) or a ratio.
+struct ScheduleKey {
+  const char* name;
+  double golfer::ActivationSchedule::*member;
+  bool is_time;
+};
+/// The 25 keys in Table 3.4's order: what a schedule file holds, what the
+/// optimisation varies (config/golfer_config.cpp reads them from here).
+std::vector<ScheduleKey> scheduleKeys();
+/// Table 3.4's sequencing: (earlier, later) key pairs, each generator on
+/// before off and no downswing phase before its backswing one, in the
+/// order the repair projection takes them.
+std::vector<std::pair<const char*, const char*>> sequencingPairs();
 
 struct SpaceVariable {
   std::string name;   ///< the schedule file's key (or "tee_height_m")

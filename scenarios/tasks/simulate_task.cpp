@@ -12,6 +12,7 @@
 #include <iostream>
 
 #include "core/units.h"
+#include "scenarios/drive/schedule_space.h"
 #include "scenarios/io/drive_plots.h"
 #include "scenarios/replay/capture.h"
 #include "scenarios/replay/golfer_decorations.h"
@@ -77,19 +78,8 @@ json feasibilityJson(const golfer::FeasibilityReport& f) {
 }
 
 json scheduleJson(const golfer::ActivationSchedule& s, const std::string& provenance) {
-  json j = {{"pelvis_bs_off_s", s.pelvis_bs_off_s},     {"pelvis_ds_off_s", s.pelvis_ds_off_s},
-            {"torso_bs_off_s", s.torso_bs_off_s},       {"torso_ds_off_s", s.torso_ds_off_s},
-            {"shoulder_bs_off_s", s.shoulder_bs_off_s}, {"shoulder_ds_on_s", s.shoulder_ds_on_s},
-            {"shoulder_ds_off_s", s.shoulder_ds_off_s}, {"elbow_bs_on_s", s.elbow_bs_on_s},
-            {"elbow_bs_off_s", s.elbow_bs_off_s},       {"elbow_ds_on_s", s.elbow_ds_on_s},
-            {"elbow_ds_off_s", s.elbow_ds_off_s},       {"forearm_bs_on_s", s.forearm_bs_on_s},
-            {"forearm_bs_off_s", s.forearm_bs_off_s},   {"forearm_ds_on_s", s.forearm_ds_on_s},
-            {"forearm_ds_off_s", s.forearm_ds_off_s},   {"wrist_bs_on_s", s.wrist_bs_on_s},
-            {"wrist_bs_off_s", s.wrist_bs_off_s},       {"wrist_ds_on_s", s.wrist_ds_on_s},
-            {"wrist_ds_off_s", s.wrist_ds_off_s},       {"lead_ratio_bs", s.lead_ratio_bs},
-            {"lead_ratio_ds", s.lead_ratio_ds},         {"trail_ratio_bs", s.trail_ratio_bs},
-            {"trail_ratio_ds", s.trail_ratio_ds},       {"pelvis_mfg_on_s", s.pelvis_mfg_on_s},
-            {"pelvis_mfg_off_s", s.pelvis_mfg_off_s}};
+  json j;  // keys sorted, as every results object
+  for (const ScheduleKey& k : scheduleKeys()) j[k.name] = s.*(k.member);
   j["provenance"] = provenance;
   return j;
 }
