@@ -1,6 +1,7 @@
 // Reading golfer and schedule YAML (golfer_config.h).
 #include "scenarios/config/golfer_config.h"
 
+#include <cstring>
 #include <stdexcept>
 
 #include "core/input_error.h"
@@ -112,7 +113,7 @@ golfer::ActivationSchedule readSchedule(const YamlMap& r) {
   // generator starts before its backswing one.
   const auto valueOf = [&](const char* name) {
     for (const ScheduleKey& k : keys)
-      if (std::string(k.name) == name) return s.*(k.member);
+      if (std::strcmp(k.name, name) == 0) return s.*(k.member);
     throw std::logic_error(std::string("sequencing pair names no schedule key: ") + name);
   };
   for (const auto& [earlier, later] : sequencingPairs())

@@ -80,11 +80,21 @@ SwingOptimizationSetup optimizationSetup(const Scenario& s) {
   return setup;
 }
 
+Scenario requireTask(Scenario s, const std::string& task) {
+  if (s.task != task) throw InputError(s.source_name + ": key 'task': expected " + task + ", got '" + s.task + "'");
+  return s;
+}
+
+Scenario parseNoiseScenario(const std::string& text, const std::string& source_name,
+                            const std::string& base_dir) {
+  return requireTask(parse(text, source_name, base_dir), "noise");
+}
+
+Scenario loadNoiseFile(const std::string& path) { return requireTask(loadScenarioFile(path), "noise"); }
+
 SweepScenario parseSweepScenario(const std::string& text, const std::string& source_name,
                                  const std::string& base_dir) {
-  const Scenario s = parse(text, source_name, base_dir);
-  if (!s.sweep) throw InputError(source_name + ": key 'task': expected sweep, got '" + s.task + "'");
-  return *s.sweep;
+  return *requireTask(parse(text, source_name, base_dir), "sweep").sweep;
 }
 
 SweepScenario loadSweepFile(const std::string& path) {

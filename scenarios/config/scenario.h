@@ -61,6 +61,16 @@ Scenario parseScenario(const std::string& text, const std::string& source_name);
 Scenario parseScenario(const std::string& text, const std::string& source_name,
                        const std::string& base_dir);
 
+/// `s` itself when its task is `task`; InputError naming the file and the
+/// key 'task' otherwise.
+Scenario requireTask(Scenario s, const std::string& task);
+
+/// A task noise scenario (its `noise` member holds the study's options);
+/// InputError for another task. `base_dir` resolves FILE paths.
+Scenario parseNoiseScenario(const std::string& text, const std::string& source_name,
+                            const std::string& base_dir);
+Scenario loadNoiseFile(const std::string& path);
+
 /// A task sweep scenario's sweep; InputError for another task.
 SweepScenario parseSweepScenario(const std::string& text, const std::string& source_name,
                                  const std::string& base_dir);

@@ -106,7 +106,6 @@ SweepScenario readSweepScenario(const YamlMap& root, const std::string& sha256, 
   sweep.sha256 = sha256;
   sweep.name = root.text("name", "");
   sweep.description = root.text("description", "");
-  root.choice("task", {"sweep"}, "");
   sweep.thesis_source = root.text("thesis_source", "");
   fs::path base = root.text("base");
   if (base.is_relative() && !base_dir.empty()) base = fs::path(base_dir) / base;

@@ -56,8 +56,8 @@ struct SweepScenario {
 /// optimize the best cost and the evaluations.
 const std::vector<std::string>& sweepKeyNames();
 
-/// Reads a sweep scenario's keys from its loaded top level (`root`, task
-/// sweep; `sha256` of the file's bytes); `base_dir` resolves `base`.
+/// Reads a sweep scenario's keys from its loaded top level (`root`, whose
+/// task config/scenario.cpp has read as sweep; `sha256` of the file's bytes); `base_dir` resolves `base`.
 /// Reads the base file. Throws InputError naming the file, line and key.
 SweepScenario readSweepScenario(const YamlMap& root, const std::string& sha256, const std::string& base_dir);
 

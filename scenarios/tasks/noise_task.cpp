@@ -12,39 +12,16 @@
 #include <random>
 #include <stdexcept>
 
-#include "core/input_error.h"
-#include "core/text_file.h"
 #include "core/units.h"
 #include "core/version.h"
 #include "optim/optim.h"
-#include "scenarios/config/drive_config.h"
 #include "scenarios/tasks/simulate_task.h"
-#include "scenarios/config/flight_config.h"
 #include "scenarios/io/results_io.h"
 #include "scenarios/drive/schedule_space.h"
-#include "scenarios/config/yaml_reader.h"
 
 namespace golfdrive::scenarios {
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-// ---- The scenario ----------------------------------------------------------
-
-namespace {
-Scenario requireNoiseTask(Scenario s) {
-  if (s.task != "noise")
-    throw InputError(s.source_name + ": key 'task': a noise study needs a task noise scenario, not task '" +
-                     s.task + "'");
-  return s;
-}
-}  // namespace
-
-Scenario loadNoiseFile(const std::string& path) { return requireNoiseTask(loadScenarioFile(path)); }
-
-Scenario parseNoiseScenario(const std::string& text, const std::string& source_name,
-                            const std::string& base_dir) {
-  return requireNoiseTask(parseScenario(text, source_name, base_dir));
-}
 
 // ---- The timings -----------------------------------------------------------
 

@@ -43,14 +43,6 @@
 
 namespace golfdrive::scenarios {
 
-/// A task noise scenario's file (config/scenario.h reads it; its `noise`
-/// member holds the study's options). Throws InputError naming the file
-/// when it cannot be read or its task is not noise.
-Scenario loadNoiseFile(const std::string& path);
-/// A noise scenario's text; `base_dir` resolves FILE paths.
-Scenario parseNoiseScenario(const std::string& text, const std::string& source_name,
-                            const std::string& base_dir);
-
 /// The 21 timing variables of Table 3.4 (the schedule's `..._s` keys).
 inline constexpr int kNumTimings = 21;
 using Timings = std::array<double, kNumTimings>;

@@ -5,25 +5,19 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <set>
-#include <sstream>
+#include <stdexcept>
 #include <utility>
 
 #include "core/input_error.h"
-#include "core/text_file.h"
 #include "core/units.h"
 #include "core/version.h"
-#include "scenarios/config/drive_config.h"
 #include "scenarios/config/sweep_variant.h"
 #include "scenarios/tasks/simulate_task.h"
-#include "scenarios/config/flight_config.h"
 #include "scenarios/io/results_io.h"
-#include "scenarios/config/yaml_reader.h"
 
 namespace golfdrive::scenarios {
 namespace fs = std::filesystem;
@@ -150,6 +144,7 @@ SweepRow runVariant(const SweepScenario& sweep, const SweepVariant& v, const Pre
 
 std::vector<SweepRow> runSweep(const SweepScenario& sweep, const std::string& out_dir,
                                const SweepRunOptions& options) {
+  if (!options.run_variant) throw std::invalid_argument("runSweep: SweepRunOptions::run_variant is not set");
   // Every variant is built and checked first: a bad one stops the sweep
   // before any run starts.
   std::vector<PreparedVariant> prepared;
@@ -161,7 +156,6 @@ std::vector<SweepRow> runSweep(const SweepScenario& sweep, const std::string& ou
     p.scenario = parseVariantScenario(sweep, i, p.text, (fs::path(p.dir) / "scenario.yaml").string());
     prepared.push_back(std::move(p));
   }
-  if (!options.run_variant) throw std::invalid_argument("runSweep: SweepRunOptions::run_variant is not set");
   if (!options.resume) refuseExistingResults(sweep, out_dir);
   std::vector<SweepRow> rows;
   for (std::size_t i = 0; i < sweep.variants.size(); ++i)

@@ -42,11 +42,11 @@ void runNoise(const Scenario& s, const TaskRun& run) {
 
 const std::vector<RegisteredTask>& registeredTasks() {
   static const std::vector<RegisteredTask> tasks = {
-      {"flight", "fly the scenario's launch (thesis Sec. 3.4)", runFlight},
-      {"simulate", "swing, strike and fly one drive", runSimulate},
-      {"optimize", "optimise the swing's activation timings (thesis Sec. 3.5)", runOptimize},
-      {"sweep", "run a what-if experiment's variants and compare with the thesis", runSweepTask},
-      {"noise", "swing a drive many times with timing noise (thesis Sec. 5.2)", runNoise},
+      {"flight", runFlight},        // fly the scenario's launch (thesis Sec. 3.4)
+      {"simulate", runSimulate},    // swing, strike and fly one drive
+      {"optimize", runOptimize},    // optimise the activation timings (Sec. 3.5)
+      {"sweep", runSweepTask},      // a what-if experiment's variants against the thesis
+      {"noise", runNoise},          // a drive swung with timing noise (Sec. 5.2)
   };
   return tasks;
 }

@@ -13,12 +13,11 @@
 namespace golfdrive::scenarios {
 
 struct RegisteredTask {
-  std::string name;     ///< the scenario's `task:` value
-  std::string summary;  ///< one line for help texts
+  std::string name;  ///< the scenario's `task:` value
   TaskFunction run;
 };
 
-/// Every task, in the order help texts list them.
+/// Every task.
 const std::vector<RegisteredTask>& registeredTasks();
 /// The task registered as `name`; InputError naming the known ones otherwise.
 const RegisteredTask& findTask(const std::string& name);

@@ -18,7 +18,6 @@ TEST(TaskRegistry, EveryScenarioTaskHasOneRunnerAndNoOther) {
   for (const auto& t : registeredTasks()) {
     EXPECT_TRUE(registered.insert(t.name).second) << t.name << " registered twice";
     EXPECT_TRUE(static_cast<bool>(t.run)) << t.name;
-    EXPECT_FALSE(t.summary.empty()) << t.name;
   }
   const auto& readable = scenarioTaskNames();
   EXPECT_EQ(registered, std::set<std::string>(readable.begin(), readable.end()));
