@@ -13,23 +13,14 @@
 #include <string_view>
 #include <vector>
 
+#include "core/ball.h"
 #include "core/launch.h"
 #include "core/vec3.h"
 
 namespace golfdrive::ballflight {
 
-/// Ball of the rules of golf (conventions.md): 45.93 g, 42.67 mm.
-struct BallProperties {
-  double mass_kg = 0.04593;
-  double diameter_m = 0.04267;
-  /// Moment of inertia about a diameter; <= 0 means 0.4·m·r² (solid sphere).
-  double inertia_kgm2 = 0.0;
-
-  double radius_m() const { return 0.5 * diameter_m; }
-  double inertiaOrSolidSphere_kgm2() const {
-    return inertia_kgm2 > 0.0 ? inertia_kgm2 : 0.4 * mass_kg * radius_m() * radius_m();
-  }
-};
+/// The ball (core/ball.h): the flight and the impact share one definition.
+using golfdrive::Ball;
 
 /// Aerodynamic coefficients as functions of the spin ratio S = |ω| r / |v_r|
 /// (Eq. 3.12-3.13): C_D = a + bS + cS², C_L = d + eS + fS², C_M = gS, plus two
@@ -93,7 +84,7 @@ struct IntegratorSettings {
 };
 
 struct FlightParams {
-  BallProperties ball;
+  Ball ball;
   AeroModel aero;
   double air_density_kgm3 = 1.225;
   double gravity_mps2 = 9.81;
@@ -110,7 +101,7 @@ struct BallState {
 
 /// Stand-alone flight start of conventions.md: centre at height r above the
 /// origin, velocity and spin from the launch conditions.
-BallState standAloneStart(const LaunchConditions& launch, const BallProperties& ball);
+BallState standAloneStart(const LaunchConditions& launch, const Ball& ball);
 
 struct TrajectorySample {
   double time_s;

@@ -193,12 +193,8 @@ void requireRange(const char* what, double value, double lo, double hi) {
 }  // namespace
 
 void validate(const FlightParams& p) {
-  requireRange("ball mass_kg", p.ball.mass_kg, 1e-3, 1.0);
-  requireRange("ball diameter_m", p.ball.diameter_m, 1e-3, 0.5);
-  if (p.ball.inertia_kgm2 > 0.0)
-    requireRange("ball inertia_kgm2 (as a fraction of m r^2)",
-                 p.ball.inertia_kgm2 / (p.ball.mass_kg * p.ball.radius_m() * p.ball.radius_m()),
-                 0.05, 0.7);
+  if (const BallProblem b = findBallProblem(p.ball); !b.field.empty())
+    throw InputError("ball flight: ball " + b.field + " " + b.message);
   requireRange("air_density_kgm3", p.air_density_kgm3, 0.0, 5.0);
   requireRange("gravity_mps2", p.gravity_mps2, 0.0, 30.0);
   if (!std::isfinite(p.ground_height_m)) throw InputError("ball flight: ground_height_m is not finite");
@@ -221,7 +217,7 @@ void validate(const FlightParams& p) {
   requireRange("sample_interval_s", p.integrator.sample_interval_s, 0.0, 10.0);
 }
 
-BallState standAloneStart(const LaunchConditions& launch, const BallProperties& ball) {
+BallState standAloneStart(const LaunchConditions& launch, const Ball& ball) {
   const LaunchVectors v = launchVectorsFromConditions(launch);
   return {{0.0, ball.radius_m(), 0.0}, v.velocity_mps_InG, v.spin_radps_InG};
 }

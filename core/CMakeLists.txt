@@ -1,7 +1,8 @@
 # core: what every module shares and nothing golf-specific depends on beyond
-# units: SI/golf unit conversions, the input-error type, the version stamp and
+# units: SI/golf unit conversions, the golf ball, the input-error type, the version stamp and
 # the content hash recorded in results.
 add_library(golfdrive_core STATIC
+  ball.cpp
   launch.cpp
   sha256.cpp
   ${GOLFDRIVE_VERSION_CPP})

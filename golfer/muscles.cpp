@@ -3,6 +3,7 @@
 // functions of time, joint angles and rates. Activation is the closed-form
 // Eq. 3.1 in time (no activation states): the thesis defines it so, and it
 // is C2 at each switch for n = 3, which the integrator sees as smooth.
+#include <algorithm>
 #include <cmath>
 
 #include "core/input_error.h"
@@ -147,6 +148,11 @@ GeneratorOutput generatorOutputs(const MuscleParams& m, const ActivationSchedule
   GeneratorOutput out;
   addOutputs(m, s, generators(m, s), t, q, u, out);
   return out;
+}
+
+double downswingStart_s(const ActivationSchedule& s) {
+  return std::min({s.pelvis_bs_off_s, s.torso_bs_off_s, s.shoulder_ds_on_s, s.elbow_ds_on_s,
+                   s.forearm_ds_on_s, s.wrist_ds_on_s, s.pelvis_mfg_on_s});
 }
 
 }  // namespace golfdrive::golfer

@@ -80,6 +80,13 @@ struct ActivationSchedule {
   double pelvis_mfg_on_s = 0.742, pelvis_mfg_off_s = 1.254;
 };
 
+/// The start of the downswing, s: the first downswing generator to switch
+/// on (pelvis and torso backswing-off = downswing-on, Sec. 3.5.2 coupling
+/// 2; the shoulder, elbow, forearm and wrist downswing-on; the pelvis MFG
+/// on). Where the ball window and the impact search begin (Sec. 3.5.3
+/// item 4) and where the swing's crossing tracker is armed.
+double downswingStart_s(const ActivationSchedule& s);
+
 /// Generator outputs on each coordinate (N·m; N for the pelvis slider).
 struct GeneratorOutput {
   std::array<double, kNumCoords> active{};   ///< MTG (and MFG on kPelvisX)

@@ -218,8 +218,7 @@ SwingResult simulateSwing(GolferSystem& golfer, const StepObserver& observer,
   r.energy_start_J = g.system.calcEnergy(s);
   CrossingTracker tracker;
   tracker.p_address = g.faceCentreInGround(s);
-  tracker.downswing_start_s = std::min({schedule.pelvis_bs_off_s, schedule.torso_bs_off_s,
-                                        schedule.shoulder_ds_on_s});
+  tracker.downswing_start_s = downswingStart_s(schedule);
   const auto observe = [&](const SimTK::State& st) {
     g.system.realize(st, SimTK::Stage::Velocity);
     r.max_loop_error_m = std::max(r.max_loop_error_m, g.loopError(st));

@@ -136,19 +136,6 @@ ParameterProblem findClubheadProblem(const Clubhead& h) {
   return corEdgeProblem(h);
 }
 
-ParameterProblem findBallProblem(const Ball& b) {
-  const RangeCheck ranges[] = {
-      {"mass_kg", b.mass_kg, 1e-4, 1.0, "kg"},
-      {"radius_m", b.radius_m, 1e-3, 0.1, "m"},
-  };
-  if (const RangeCheck* c = firstOutOfRange(ranges)) return describe(*c);
-  const double k = b.inertia_kgm2 / (b.mass_kg * b.radius_m * b.radius_m);
-  if (!(k > 0.0 && k <= 2.0 / 3.0 + 1e-12))
-    return {"inertia_kgm2", "gives I/(m r²) = " + num(k) +
-                                ", outside (0, 2/3] (2/3 is a thin shell, 0.4 a solid sphere)"};
-  return {};
-}
-
 void validateClubhead(const Clubhead& head) {
   const auto p = findClubheadProblem(head);
   if (!p.field.empty()) throw InputError("clubhead " + p.field + " " + p.message);

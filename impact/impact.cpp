@@ -85,7 +85,17 @@ void stateFromDelivery(const Delivery& d, const Clubhead& head, const Ball& ball
   state.w_GH_InG = d.w_GH_InG;
   state.v_GCg_InG = v_GFc + cross(d.w_GH_InG, state.p_GCg - p_GFc);
   const detail::FacePoint fp = detail::facePointAt(head, d.toe_m, d.up_m);
-  p_GBallCentre = p_GFc + R_GF.apply(fp.p_FP_InF + fp.n_InF * ball.radius_m);
+  p_GBallCentre = p_GFc + R_GF.apply(fp.p_FP_InF + fp.n_InF * ball.radius_m());
+}
+
+Delivery deliveryOfFace(const Vec3& v, const Vec3& n) {
+  Delivery d;
+  d.clubhead_speed_mps = norm(v);
+  d.attack_angle_rad = std::atan2(v.y, std::hypot(v.x, v.z));
+  d.path_rad = std::atan2(v.z, v.x);
+  d.face_angle_rad = std::atan2(n.z, n.x);
+  d.dynamic_loft_rad = std::atan2(n.y, std::hypot(n.x, n.z));
+  return d;
 }
 
 ImpactResult impactFromDelivery(const Delivery& d, const Clubhead& head, const Ball& ball,

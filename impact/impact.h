@@ -34,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "core/ball.h"
 #include "core/launch.h"
 #include "core/units.h"
 #include "core/vec3.h"
@@ -95,14 +96,8 @@ struct Clubhead {
 /// The default driver head (= Clubhead{}).
 Clubhead defaultDriverHead();
 
-/// The ball: mass, radius and moment of inertia about a diameter. Defaults:
-/// the ball of conventions.md, 45.93 g, 42.67 mm, 0.4·m·r² = 83.63 g·cm²
-/// (the value Danaei et al. used).
-struct Ball {
-  double mass_kg = 0.04593;
-  double radius_m = 0.5 * 0.04267;
-  double inertia_kgm2 = 0.4 * 0.04593 * (0.5 * 0.04267) * (0.5 * 0.04267);
-};
+/// The ball (core/ball.h): the impact and the flight share one definition.
+using golfdrive::Ball;
 
 /// A parameter that is not physical: the struct field and what is wrong
 /// (with the accepted range). `field` is empty when all is well.
@@ -116,9 +111,7 @@ struct ParameterProblem {
 /// fit on the torus), a COR outside [0, 1] somewhere on the face, friction
 /// outside [0, 2], angles out of range, non-finite values.
 ParameterProblem findClubheadProblem(const Clubhead& head);
-/// Same for a ball: mass in (0, 1] kg, radius in (0, 0.1] m,
-/// I/(m r²) in (0, 2/3] (a hollow shell is the upper limit).
-ParameterProblem findBallProblem(const Ball& ball);
+/// A ball's problems are golfdrive::findBallProblem() (core/ball.h).
 /// Throw InputError "clubhead <field>: <message>" (or "ball ...").
 void validateClubhead(const Clubhead& head);
 void validateBall(const Ball& ball);
@@ -234,6 +227,13 @@ struct Delivery {
   double up_m = 0.0;                 ///< + toward the crown
   Vec3 w_GH_InG;                     ///< head angular velocity (default none)
 };
+
+/// The delivery of a face centre moving at `v_GFaceCentre_mps` with outward
+/// normal `n_face_InG` (conventions.md): speed, attack and path from the
+/// velocity, face angle and dynamic loft from the normal. The strike
+/// location and head spin stay zero. The inverse of stateFromDelivery()'s
+/// face frame and face-centre velocity.
+Delivery deliveryOfFace(const Vec3& v_GFaceCentre_mps, const Vec3& n_face_InG);
 
 /// The head state and ball position that realise `delivery`: the face
 /// frame is turned so that its normal has the delivered face angle and

@@ -71,7 +71,7 @@ struct Contact {
 Contact locateContact(const ImpactInput& in, ImpactResult& r) {
   const Vec3 p_GFc = in.head_state.p_GCg - in.head_state.R_GH.apply(in.head.p_HCg_InH);
   const GroundContact g =
-      groundContact(in.head, in.head_state.R_GH, p_GFc, in.p_GBallCentre, in.ball.radius_m);
+      groundContact(in.head, in.head_state.R_GH, p_GFc, in.p_GBallCentre, in.ball.radius_m());
   const FaceContact& fc = g.contact;
   r.toe_m = fc.toe_m;
   r.up_m = fc.up_m;
@@ -142,7 +142,7 @@ ImpactResult solveImpulseMomentum(const ImpactInput& in, const ImpactModel& mode
   const Clubhead& head = in.head;
   const HeadState& s = in.head_state;
   const ImpactAdjustments& adj = model.adjustments;
-  const double m = in.ball.mass_kg, I_b = in.ball.inertia_kgm2;
+  const double m = in.ball.mass_kg, I_b = in.ball.inertiaOrSolidSphere_kgm2();
   const double M = head.mass_kg + adj.added_head_mass_kg;
   r.effective_head_mass_kg = M;
 

@@ -4,10 +4,18 @@
 /// head and the shaft's stiffness profile, SI. Every club model is built
 /// from one; no Simbody here.
 
+#include "core/units.h"
 #include "impact/impact.h"
 #include "shaft/beam.h"
 
 namespace golfdrive::shaft {
+
+/// The club lengths every club model and reader accepts (RigidClub's
+/// definition of length): the Rules of Golf cap a club at 48 in (Equipment
+/// Rules, Part 2, 1c); 30 in covers a putter. Exactly inToM() of the inch
+/// figures, so a file's 48 in is inside.
+inline constexpr double kMinClubLength_m = units::inToM(30.0);
+inline constexpr double kMaxClubLength_m = units::inToM(48.0);
 
 /// A club as a buyer describes it; SI inside (YAML in scenarios/ converts).
 /// Defaults: a typical 45.75 in driver (sources in rigid_club.cpp).

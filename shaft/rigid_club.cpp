@@ -28,9 +28,9 @@ Inertia aboutOrigin(const Inertia& I_cg, double m, const Vec3& p_KCg) {
 }  // namespace
 
 RigidClub::RigidClub(const ClubDescription& d) : m_description(d) {
-  // Ranges: the Rules of Golf cap length at 48 in; anything outside these
-  // bounds is a typing error, not a club.
-  requireIn("length_m", d.length_m, 0.8, 1.3, "m");
+  // Ranges: the length's are club_description.h's; anything outside the
+  // others is a typing error, not a club.
+  requireIn("length_m", d.length_m, kMinClubLength_m, kMaxClubLength_m, "m");
   requireIn("shaft_mass_kg", d.shaft_mass_kg, 0.02, 0.2, "kg");
   requireIn("grip_mass_kg", d.grip_mass_kg, 0.0, 0.15, "kg");
   requireIn("grip_length_m", d.grip_length_m, 0.1, 0.4, "m");

@@ -45,8 +45,8 @@ int report(const std::string& name, const std::vector<scenarios::ReferenceDiffer
 int runReferences(const std::string& dir, bool update) {
   int failures = 0;
   for (const std::string& path : scenarios::referenceScenarios(dir)) {
-    const scenarios::Scenario s = scenarios::loadReferenceScenario(path);
-    if (s.task != "simulate") throw InputError(path + ": key 'task': a reference must be a simulate scenario");
+    const scenarios::Scenario s =
+        scenarios::requireTask(scenarios::loadReferenceScenario(path), "simulate");
     scenarios::DriveSetup setup = s.drive;
     setup.outputs = {false, false, false, false};
     const scenarios::DriveResult r = scenarios::simulateDrive(setup, scenarios::prepareDrive(setup));

@@ -12,6 +12,7 @@
 #include "scenarios/cli/commands.h"
 #include "scenarios/tasks/simulate_task.h"
 #include "scenarios/config/golfer_config.h"
+#include "scenarios/drive/drive.h"
 #include "scenarios/io/results_io.h"
 
 namespace golfdrive::cli {
@@ -19,6 +20,7 @@ namespace {
 
 struct SwingOptions {
   std::string golfer_file, schedule_file, out_dir;
+  double tee_length_in = units::mToIn(scenarios::TeeSetup{}.length_m);
 };
 
 std::string fileHash(const std::string& path) {
@@ -54,8 +56,9 @@ nlohmann::json poseJson(const golfer::AddressPose& p) {
 }
 
 void runSwing(const SwingOptions& o) {
-  const scenarios::GolferConfig cfg =
+  scenarios::GolferConfig cfg =
       o.golfer_file.empty() ? scenarios::GolferConfig{} : scenarios::loadGolferFile(o.golfer_file);
+  cfg.address.tee_height_m = scenarios::TeeSetup{units::inToM(o.tee_length_in)}.ballBottomHeight_m();
   const golfer::ActivationSchedule schedule = o.schedule_file.empty()
                                                   ? golfer::ActivationSchedule{}
                                                   : scenarios::loadScheduleFile(o.schedule_file);
@@ -76,6 +79,7 @@ void runSwing(const SwingOptions& o) {
   j["seed"] = 0;
   j["swing_integrator"] = {{"method", cfg.swing.integrator}, {"accuracy", cfg.swing.accuracy},
                            {"loop_tolerance_m", cfg.swing.constraint_tolerance}};
+  j["tee_length_in"] = o.tee_length_in;
   j["address"] = poseJson(pose);
   nlohmann::json s;
   s["ball_plane_crossing_found"] = r.crossing.found;
@@ -114,6 +118,10 @@ void addSwingCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--schedule", o->schedule_file, "activation schedule YAML (scenarios/schedules/)")
       ->check(CLI::ExistingFile);
+  const scenarios::Range tee = scenarios::inchesRange(scenarios::kMinTeeLength_m, scenarios::kMaxTeeLength_m);
+  cmd->add_option("--tee-length-in", o->tee_length_in,
+                  "the tee's length, 0.5 in of it in the ground (in; default 4)")
+      ->check(CLI::Range(tee.min, tee.max));
   cmd->add_option("--out", o->out_dir, "output directory (swing.csv, swing.json)")->required();
   cmd->callback([o, &exit_code] {
     runSwing(*o);

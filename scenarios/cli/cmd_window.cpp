@@ -15,9 +15,8 @@ namespace golfdrive::cli {
 namespace {
 
 void printWindow(const std::string& path) {
-  const scenarios::Scenario s =
-      path.empty() ? scenarios::embeddedDefaultScenario() : scenarios::loadScenarioFile(path);
-  if (s.task != "simulate") throw InputError(s.source_name + ": key 'task': needs a simulate scenario");
+  const scenarios::Scenario s = scenarios::requireTask(
+      path.empty() ? scenarios::embeddedDefaultScenario() : scenarios::loadScenarioFile(path), "simulate");
   const scenarios::DriveAtAddress rig = scenarios::prepareDrive(s.drive);
   const auto points = scenarios::findWindowPoints(s.drive, rig);
   std::printf("golfdrive window: %s: %zu pass(es) of the face centre through the ball window\n",

@@ -70,8 +70,7 @@ ClubConfig readClubConfig(const YamlMap& root, const std::string& base_dir) {
   shaft::ClubDescription& d = c.description;
   c.name = root.text("name", "");
   c.model = root.choice("model", shaft::clubModelNames(), c.model);
-  // Rules of Golf: at most 48 in; 30 in covers a putter.
-  d.length_m = units::inToM(root.number("length_in", {30.0, 48.0}, units::mToIn(d.length_m)));
+  d.length_m = units::inToM(root.number("length_in", clubLengthRange_in(), units::mToIn(d.length_m)));
   d.grip_mass_kg = units::gToKg(root.number("grip_mass_g", {0.0, 150.0}, units::kgToG(d.grip_mass_kg)));
   d.grip_length_m = units::inToM(root.number("grip_length_in", {4.0, 15.0}, units::mToIn(d.grip_length_m)));
   d.butt_counterweight_kg =

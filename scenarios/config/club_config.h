@@ -39,6 +39,11 @@ struct ClubConfig {
   shaft::ClubDescription description;
 };
 
+/// The club length a file may give (the shaft module's limits), inches.
+inline Range clubLengthRange_in() {
+  return inchesRange(shaft::kMinClubLength_m, shaft::kMaxClubLength_m);
+}
+
 /// `base_dir` resolves a relative head_file.
 ClubConfig readClubConfig(const YamlMap& root, const std::string& base_dir);
 ClubConfig loadClubFile(const std::string& path);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/units.h"
+#include "scenarios/config/ball_config.h"
 
 namespace golfdrive::scenarios {
 namespace {
@@ -87,23 +88,11 @@ impact::Clubhead loadClubheadFile(const std::string& path, impact::Ball* ball) {
   const YamlMap root = YamlMap::loadFile(path);
   impact::Clubhead h = readClubhead(root);
   if (auto section = root.optionalMap("ball")) {
-    const impact::Ball b = readImpactBall(*section);
+    const Ball b = readBall(*section);
     if (ball) *ball = b;
   }
   root.finish();
   return h;
-}
-
-impact::Ball readImpactBall(const YamlMap& m) {
-  impact::Ball b;
-  b.mass_kg = units::gToKg(m.number("mass_g", {1.0, 200.0}, units::kgToG(b.mass_kg)));
-  b.radius_m = 0.5 * mmToM(m.number("diameter_mm", {10.0, 200.0}, 2.0 * mToMm(b.radius_m)));
-  // Solid sphere unless given (as the flight's ball section).
-  b.inertia_kgm2 = m.has("inertia_gcm2") ? m.number("inertia_gcm2", {1.0, 1000.0}) * kKgm2PerGcm2
-                                         : 0.4 * b.mass_kg * b.radius_m * b.radius_m;
-  const impact::ParameterProblem p = impact::findBallProblem(b);
-  if (!p.field.empty()) m.fail(p.field == "inertia_kgm2" ? "inertia_gcm2" : "", "ball " + p.field + " " + p.message);
-  return b;
 }
 
 impact::ImpactModel readImpactModel(const YamlMap& m) {

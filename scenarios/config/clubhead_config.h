@@ -19,9 +19,8 @@
 ///                                          e = cor_at_centre − k_toe·toe² − k_up·up²
 ///   friction_coefficient                   ball–face Coulomb friction
 ///
-/// Ball (an optional `ball` section of a clubhead file, or of a scenario;
-/// the same keys as the flight's `ball` section): mass_g, diameter_mm,
-/// inertia_gcm2.
+/// Ball: an optional `ball` section of a clubhead file, read by
+/// ball_config.h as every ball.
 ///
 /// Impact model (an `impact` section of a scenario): model (a registered
 /// name, default petersen_mcphee_adjusted), and overrides of its
@@ -43,9 +42,6 @@ impact::Clubhead readClubhead(const YamlMap& map);
 /// readClubhead() of a whole file, rejecting unknown keys; its optional
 /// `ball` section, when given, goes to `ball` (else `ball` is left as is).
 impact::Clubhead loadClubheadFile(const std::string& path, impact::Ball* ball = nullptr);
-
-/// The impact's ball from a `ball` section (absent keys: conventions.md).
-impact::Ball readImpactBall(const YamlMap& map);
 
 /// The impact model named by `model` with its adjustments, overridden by
 /// any adjustment key present.

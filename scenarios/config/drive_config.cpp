@@ -26,7 +26,8 @@ auto inlineOrFile(const YamlMap& root, const std::string& key, const std::string
 }
 
 void readTee(const YamlMap& t, TeeSetup& tee) {
-  tee.length_m = units::inToM(t.number("length_in", {0.6, 4.5}, units::mToIn(tee.length_m)));
+  tee.length_m = units::inToM(
+      t.number("length_in", inchesRange(kMinTeeLength_m, kMaxTeeLength_m), units::mToIn(tee.length_m)));
   // The thesis's ball window (Sec. 3.5.3) reaches 40 cm ahead of address.
   tee.ball_x_offset_m = units::mmToM(t.number("ball_x_offset_mm", {-400, 400}, 0.0));
   tee.ball_z_offset_m = units::mmToM(t.number("ball_z_offset_mm", {-300, 300}, 0.0));

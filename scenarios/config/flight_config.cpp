@@ -2,24 +2,10 @@
 
 #include "core/input_error.h"
 #include "core/units.h"
+#include "scenarios/config/ball_config.h"
 
 namespace golfdrive::scenarios {
 namespace {
-
-void readBall(const YamlMap& m, ballflight::BallProperties& ball) {
-  ball.mass_kg = units::gToKg(m.number("mass_g", {1.0, 200.0}, units::kgToG(ball.mass_kg)));
-  ball.diameter_m =
-      units::mmToM(m.number("diameter_mm", {10.0, 200.0}, units::mToMm(ball.diameter_m)));
-  if (m.has("inertia_gcm2")) {
-    // g·cm² -> kg·m²: 1e-3 kg · 1e-4 m².
-    ball.inertia_kgm2 = m.number("inertia_gcm2", {1.0, 1000.0}) * 1e-7;
-    const double r = ball.radius_m();
-    const double fraction = ball.inertia_kgm2 / (ball.mass_kg * r * r);
-    if (fraction < 0.05 || fraction > 0.7)
-      m.fail("inertia_gcm2", "implies I/(m r^2) = " + std::to_string(fraction) +
-                                 ", outside the physical [0.05, 0.7] for a ball");
-  }
-}
 
 void readWeather(const YamlMap& m, ballflight::FlightParams& p) {
   const bool direct = m.has("air_density_kgm3");
@@ -75,7 +61,7 @@ double checked(const char* column, double value, Range r) {
 
 ballflight::FlightParams readFlightParams(const YamlMap& root) {
   ballflight::FlightParams p;
-  if (auto m = root.optionalMap("ball")) readBall(*m, p.ball);
+  if (auto m = root.optionalMap("ball")) p.ball = readBall(*m);
   if (auto m = root.optionalMap("weather")) readWeather(*m, p);
   if (auto m = root.optionalMap("flight"))
     readIntegration(*m, p);

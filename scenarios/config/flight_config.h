@@ -3,7 +3,7 @@
 /// Reading the ball-flight parts of a scenario or parameter file, and the
 /// accepted ranges of launch conditions (shared by YAML and CSV input).
 ///
-///   ball:    mass_g, diameter_mm, inertia_gcm2            (all optional)
+///   ball:    mass_g, diameter_mm, inertia_gcm2 (ball_config.h; all optional)
 ///   weather: air_density_kgm3 | temperature_c + (pressure_hpa | altitude_m)
 ///            + relative_humidity_pct; wind_mps: [x, y, z] (global frame);
 ///            wind_profile: constant | log_law, wind_reference_height_m,

@@ -6,6 +6,7 @@
 
 #include "core/input_error.h"
 #include "core/units.h"
+#include "scenarios/config/club_config.h"
 #include "scenarios/drive/schedule_space.h"
 
 namespace golfdrive::scenarios {
@@ -60,7 +61,10 @@ GolferConfig readGolferConfig(const YamlMap& root) {
 
   if (auto a = root.optionalMap("address")) {
     auto& o = c.address;
-    o.tee_height_m = inToM(a->number("tee_height_in", {0, 4}, mToIn(o.tee_height_m)));
+    if (a->has("tee_height_in"))
+      a->fail("tee_height_in",
+              "a golfer file does not tee the ball: give the scenario's tee.length_in (a whole tee, "
+              "0.5 in of it in the ground), or golfdrive swing --tee-length-in");
     o.ball_x_m = mmToM(a->number("ball_x_mm", {-300, 400}, mToMm(o.ball_x_m)));
     o.elbow_target_rad =
         degToRad(a->number("elbow_target_deg", {-90, 0}, radToDeg(o.elbow_target_rad)));
@@ -78,7 +82,7 @@ GolferConfig readGolferConfig(const YamlMap& root) {
   if (auto k = root.optionalMap("club")) {
     c.club_model = k->choice("model", shaft::clubModelNames(), c.club_model);
     auto& d = c.club;
-    d.length_m = inToM(k->number("length_in", {36, 48}, mToIn(d.length_m)));
+    d.length_m = inToM(k->number("length_in", clubLengthRange_in(), mToIn(d.length_m)));
     d.shaft_mass_kg = gToKg(k->number("shaft_mass_g", {30, 150}, kgToG(d.shaft_mass_kg)));
     d.grip_mass_kg = gToKg(k->number("grip_mass_g", {0, 120}, kgToG(d.grip_mass_kg)));
     d.hand_spacing_m = mmToM(k->number("hand_spacing_mm", {0, 120}, mToMm(d.hand_spacing_m)));

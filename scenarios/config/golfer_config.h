@@ -7,8 +7,9 @@
 ///   height_cm, mass_kg, head_neck_on_torso, torso_forward_tilt_deg,
 ///   torso_side_tilt_deg, pelvis_stiffness_N_per_m, pelvis_damping_Ns_per_m,
 ///   pelvis_force_N
-///   address: tee_height_in, ball_x_mm, elbow_target_deg,
+///   address: ball_x_mm, elbow_target_deg,
 ///            max_shoulder_adjust_mm, pelvis_height_min, pelvis_height_max
+///            (the tee is the scenario's: drive_config.h `tee`)
 ///   club:    model (rigid), length_in, shaft_mass_g, grip_mass_g,
 ///            hand_spacing_mm
 ///   swing:   duration_s, integrator, accuracy, loop_tolerance_m,

@@ -10,6 +10,30 @@
 namespace golfdrive::scenarios {
 namespace {
 
+// The tee is the one extra variable of its own: the ball's X/Z position is
+// where the window's best impact happens (Sec. 3.5.3, 5.3). The file gives
+// tee lengths, as a scenario's tee.length_in; the search runs on the ball's
+// height above the ground (TeeSetup converts). Absent bounds keep the
+// space's own (1-3.5 in above the ground).
+void readTeeVariable(const YamlMap& m, ScheduleSpaceOptions& space) {
+  for (const char* old_key : {"optimize_tee_height", "tee_height_min_in", "tee_height_max_in"})
+    if (m.has(old_key))
+      m.fail(old_key, "the tee is given by its length, as tee.length_in: use optimize_tee_length, "
+                      "tee_length_min_in and tee_length_max_in");
+  space.tee_height = m.boolean("optimize_tee_length", space.tee_height);
+  const Range range = inchesRange(kMinTeeLength_m, kMaxTeeLength_m);
+  const auto bound = [&](const char* key, double& height_m) {
+    if (m.has(key)) height_m = TeeSetup{units::inToM(m.number(key, range))}.ballBottomHeight_m();
+  };
+  bound("tee_length_min_in", space.tee_height_min_m);
+  bound("tee_length_max_in", space.tee_height_max_m);
+  if (!(space.tee_height_min_m < space.tee_height_max_m))
+    m.fail(m.has("tee_length_max_in") ? "tee_length_max_in" : "tee_length_min_in",
+           "tee_length_max_in must be greater than tee_length_min_in");
+}
+
+
+
 /// The keys of SearchOptions in a run's section or a continuation step,
 /// each defaulting to `defaults`.
 SearchOptions readSearchOptions(const YamlMap& m, const SearchOptions& defaults) {
@@ -37,15 +61,7 @@ OptimizeOptions readOptimizeOptions(const YamlMap& m, ScheduleSpaceOptions& spac
   o.local_time_halfwidth_s =
       1e-3 * m.number("local_time_halfwidth_ms", {1, 1000}, 1e3 * o.local_time_halfwidth_s);
   o.local_ratio_halfwidth = m.number("local_ratio_halfwidth", {0.001, 1.0}, o.local_ratio_halfwidth);
-  // The tee height is the one extra variable of its own: the ball's X/Z
-  // position is where the window's best impact happens (Sec. 3.5.3, 5.3).
-  space.tee_height = m.boolean("optimize_tee_height", space.tee_height);
-  space.tee_height_min_m =
-      units::inToM(m.number("tee_height_min_in", {0.0, 4.0}, units::mToIn(space.tee_height_min_m)));
-  space.tee_height_max_m =
-      units::inToM(m.number("tee_height_max_in", {0.0, 4.0}, units::mToIn(space.tee_height_max_m)));
-  if (!(space.tee_height_min_m < space.tee_height_max_m))
-    m.fail("tee_height_max_in", "must be greater than tee_height_min_in");
+  readTeeVariable(m, space);
   if (m.has("continuation")) {
     double shares = 0.0;
     const std::vector<YamlMap> steps = m.maps("continuation", 2, 50);

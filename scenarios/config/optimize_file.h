@@ -11,13 +11,14 @@
 ///     global_share, explore_share, restarts, initial_step, search_accuracy
 ///     explore_rounds, seed, threads, population
 ///     local_time_halfwidth_ms, local_ratio_halfwidth
-///     optimize_tee_height, tee_height_min_in, tee_height_max_in
+///     optimize_tee_length, tee_length_min_in, tee_length_max_in
 ///     continuation: [{shoulder_total_Nm, share, <search keys>}, ...]
 
 #include <string>
 #include <vector>
 
 #include "scenarios/config/yaml_reader.h"
+#include "scenarios/drive/drive.h"
 #include "scenarios/drive/schedule_space.h"
 
 namespace golfdrive::scenarios {
@@ -90,8 +91,9 @@ struct OptimizeOptions : SearchOptions {
 /// Reads a scenario's `optimize:` section: algorithm (cmaes | ga),
 /// local_stage, max_evals, global_share, seed, threads, population,
 /// initial_step, local_time_halfwidth_ms, local_ratio_halfwidth,
-/// search_accuracy, optimize_tee_height (bool), tee_height_min_in,
-/// tee_height_max_in (ball bottom above the ground). `space` receives the
+/// search_accuracy, optimize_tee_length (bool), tee_length_min_in,
+/// tee_length_max_in (whole tees, as tee.length_in; default 1.5-4 in).
+/// `space` receives the
 /// extra variables. Unknown keys are an InputError (YamlMap::finish).
 OptimizeOptions readOptimizeOptions(const YamlMap& optimize_section, ScheduleSpaceOptions& space);
 

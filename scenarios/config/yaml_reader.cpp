@@ -9,8 +9,14 @@
 
 #include "core/input_error.h"
 #include "core/text_file.h"
+#include "core/units.h"
 
 namespace golfdrive::scenarios {
+
+Range inchesRange(double min_m, double max_m) {
+  const auto in = [](double m) { return std::round(units::mToIn(m) * 1e9) / 1e9; };
+  return {in(min_m), in(max_m)};
+}
 
 struct YamlMap::Impl {
   std::string source;   // file name shown in messages

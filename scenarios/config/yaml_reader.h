@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Strict reading of YAML parameter files. Every key carries its unit in its
-/// name (`ball_speed_mph`, `tee_height_in`); a reader asks for each key with
+/// name (`ball_speed_mph`, `tee_length_in`); a reader asks for each key with
 /// the range it accepts, and any problem -- an unknown key, a missing
 /// required key, a wrong type, a value out of range -- throws InputError
 /// whose message names the file, the line, the key path and the expected
@@ -25,6 +25,10 @@ struct Range {
   double min;
   double max;
 };
+/// An SI range [min_m, max_m] in inches, for a key in inches: rounded to
+/// 1e-9 in so that a limit defined as inToM(48) reads back as 48, not
+/// 47.99999999999999.
+Range inchesRange(double min_m, double max_m);
 
 /// A YAML mapping being read. Keys that are read are marked; finish()
 /// rejects those that were never asked for (typos, unsupported options).

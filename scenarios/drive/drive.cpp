@@ -15,14 +15,6 @@
 
 namespace golfdrive::scenarios {
 
-impact::Ball impactBall(const ballflight::BallProperties& ball) {
-  impact::Ball b;
-  b.mass_kg = ball.mass_kg;
-  b.radius_m = ball.radius_m();
-  b.inertia_kgm2 = ball.inertiaOrSolidSphere_kgm2();
-  return b;
-}
-
 DriveAtAddress prepareDrive(const DriveSetup& setup) {
   DriveAtAddress rig;
   rig.club = shaft::makeClubModel(setup.club_model, setup.club);
@@ -36,18 +28,6 @@ DriveAtAddress prepareDrive(const DriveSetup& setup) {
   rig.p_GBallCentre_m = rig.pose.p_GBallCentre_m +
                         Vec3{setup.tee.ball_x_offset_m, 0.0, setup.tee.ball_z_offset_m};
   return rig;
-}
-
-DeliveryReport deliveryFromHead(const impact::HeadState& head_state, const impact::Clubhead& head,
-                                const Vec3& v) {
-  const Vec3 n = impact::faceCentreNormal(head, head_state.R_GH);
-  DeliveryReport d;
-  d.clubhead_speed_mps = norm(v);
-  d.attack_angle_rad = std::atan2(v.y, std::hypot(v.x, v.z));
-  d.club_path_rad = std::atan2(v.z, v.x);
-  d.face_angle_rad = std::atan2(n.z, n.x);
-  d.dynamic_loft_rad = std::atan2(n.y, std::hypot(n.x, n.z));
-  return d;
 }
 
 namespace {
@@ -66,12 +46,12 @@ constexpr double kOutlineMargin = 1.5;   // × the face's half width / height
 
 double DriveInProgress::witness(const golfer::GolferSystem& g, const SimTK::State& s) const {
   if (impact_done) return 1.0;  // rising only: raises no further event
-  return impact::faceContact(head, g.headRotation(s), g.faceCentreInGround(s), p_GBall, ball.radius_m).gap_m;
+  return impact::faceContact(head, g.headRotation(s), g.faceCentreInGround(s), p_GBall, ball.radius_m()).gap_m;
 }
 
 bool DriveInProgress::onContact(const golfer::GolferSystem& g, SimTK::State& s) {
   const impact::FaceContact c = impact::faceContact(head, g.headRotation(s), g.faceCentreInGround(s),
-                                                    p_GBall, ball.radius_m);
+                                                    p_GBall, ball.radius_m());
   const bool at_face = std::abs(c.toe_m) <= kOutlineMargin * head.face_half_width_m &&
                        std::abs(c.up_m) <= kOutlineMargin * head.face_half_height_m &&
                        dot(c.n_InG, p_GBall - g.faceCentreInGround(s)) > 0.0;
@@ -86,7 +66,8 @@ bool DriveInProgress::onContact(const golfer::GolferSystem& g, SimTK::State& s) 
   result.impact_found = true;
   result.strike_on_face = result.impact.on_face;
   result.impact_time_s = s.getTime();
-  result.delivery = deliveryFromHead(in.head_state, head, g.faceVelocityInGround(s));
+  result.delivery = impact::deliveryOfFace(g.faceVelocityInGround(s),
+                                           impact::faceCentreNormal(head, in.head_state.R_GH));
   result.shaft_at_impact = shaft::shaftDeflection(g.club(), g.clubModel().geometry(),
                                                   shaft::toSimTK(head.p_HShaftTip_InH), s);
   impact_done = true;
@@ -124,7 +105,7 @@ DriveResult simulateDrive(const DriveSetup& setup, const DriveAtAddress& rig,
   golfer::SwingEvent contact;
   contact.name = "clubface-ball contact";
   contact.direction = golfer::SwingEvent::Direction::Falling;
-  contact.earliest_s = downswingStart_s(setup.schedule);
+  contact.earliest_s = golfer::downswingStart_s(setup.schedule);
   contact.localisation_window_s = 1e-6;
   contact.witness = [&run](const golfer::GolferSystem& g, const SimTK::State& s) {
     return run.witness(g, s);

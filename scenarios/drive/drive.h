@@ -25,13 +25,23 @@ namespace golfdrive::scenarios {
 /// whole tees: a "4 in tee" holds the ball's bottom 3.5 in up).
 inline constexpr double kTeeInGround_m = 0.0127;
 
+/// The tee lengths a scenario may give: 0.6 in (0.1 in above the ground)
+/// to 4.5 in (the longest tee that Rule 4.3 allows is 4 in; 4.5 leaves
+/// room for a what-if).
+inline constexpr double kMinTeeLength_m = units::inToM(0.6);
+inline constexpr double kMaxTeeLength_m = units::inToM(4.5);
+
 /// Where the ball sits: on a tee of `length_m`, moved by the offsets from
-/// the point where the address pose's face centre touches it.
+/// the point where the address pose's face centre touches it. The one
+/// place where a tee's length and the ball's height above the ground
+/// (what the golfer's address and the optimiser's tee variable use)
+/// convert into each other.
 struct TeeSetup {
-  double length_m = 0.1016;          ///< 4 in
+  double length_m = units::inToM(4.0);  ///< the thesis's tee (Sec. 5.1)
   double ball_x_offset_m = 0.0;      ///< + downrange of its address position
   double ball_z_offset_m = 0.0;      ///< + away from the golfer
   double ballBottomHeight_m() const { return length_m - kTeeInGround_m; }
+  static double lengthForBallBottomHeight_m(double height_m) { return height_m + kTeeInGround_m; }
 };
 
 /// What a run writes besides results.json.
@@ -58,9 +68,6 @@ struct DriveSetup {
   DriveOutputs outputs;
 };
 
-/// The impact module's ball from the flight's ball (one ball per scenario).
-impact::Ball impactBall(const ballflight::BallProperties& ball);
-
 /// A swing's sample table with its golf-unit column: the golfer module
 /// writes clubhead_speed_mps (SI); results give clubhead_speed_mph
 /// (conventions.md). Every other column keeps its unit.
@@ -75,14 +82,6 @@ struct DriveAtAddress {
 /// Solves the address pose; InputError if it does not converge.
 DriveAtAddress prepareDrive(const DriveSetup& setup);
 
-/// Clubhead delivery at first contact, conventions.md meanings.
-struct DeliveryReport {
-  double clubhead_speed_mps = 0, attack_angle_rad = 0, club_path_rad = 0, face_angle_rad = 0,
-         dynamic_loft_rad = 0;
-};
-DeliveryReport deliveryFromHead(const impact::HeadState& head_state, const impact::Clubhead& head,
-                                const Vec3& v_GFaceCentre_mps);
-
 /// The result of one drive.
 struct DriveResult {
   golfer::SwingResult swing;          ///< rows: golfer columns + shaft deflection columns
@@ -91,7 +90,7 @@ struct DriveResult {
   bool strike_on_face = false;        ///< ... inside the face outline
   double impact_time_s = 0.0;
   double impact_gap_m = 0.0;          ///< witness at the handled event (|.| ≤ speed × 1 µs)
-  DeliveryReport delivery;
+  impact::Delivery delivery;          ///< at first contact (strike location: `impact`)
   impact::ImpactResult impact;
   bool flown = false;
   ballflight::FlightResult flight;

@@ -13,7 +13,7 @@ namespace golfdrive::scenarios {
 /// event has found so far.
 struct DriveInProgress {
   DriveInProgress(const DriveSetup& s, const DriveAtAddress& r)
-      : setup(s), rig(r), head(s.club.head), ball(impactBall(s.flight.ball)),
+      : setup(s), rig(r), head(s.club.head), ball(s.flight.ball),
         p_GBall(r.p_GBallCentre_m) {}
   const DriveSetup& setup;
   const DriveAtAddress& rig;
@@ -31,11 +31,6 @@ struct DriveInProgress {
   /// The ball's centre at time t of the swing's clock.
   Vec3 ballCentreAt(double t_s) const;
 };
-
-/// The first downswing generator's start (the golfer's own definition).
-inline double downswingStart_s(const golfer::ActivationSchedule& s) {
-  return std::min({s.pelvis_bs_off_s, s.torso_bs_off_s, s.shoulder_ds_on_s});
-}
 
 /// The ball's centre when it touches the face at the face centre: one
 /// radius along the face-centre normal (G). Where the optimiser imposes its

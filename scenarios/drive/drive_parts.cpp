@@ -107,7 +107,7 @@ std::vector<WindowPoint> findWindowPoints(const DriveSetup& setup, const DriveAt
   golfer::SwingEvent crossing;
   crossing.name = "ball window plane";
   crossing.direction = golfer::SwingEvent::Direction::Both;
-  crossing.earliest_s = downswingStart_s(setup.schedule);
+  crossing.earliest_s = golfer::downswingStart_s(setup.schedule);
   // The optimiser's window event (swing_cost.cpp): the ball centre one
   // radius along the face normal from the face centre reaches its teed
   // height, so the offsets below tee the ball where the cost imposed its

@@ -173,10 +173,4 @@ std::vector<double> ScheduleSpace::repair(const std::vector<double>& x_in) const
   return x;
 }
 
-double ScheduleSpace::downswingStart(const ActivationSchedule& s) {
-  // Pelvis and torso backswing-off = downswing-on (Sec. 3.5.2 coupling 2).
-  return std::min({s.pelvis_bs_off_s, s.torso_bs_off_s, s.shoulder_ds_on_s, s.elbow_ds_on_s,
-                   s.forearm_ds_on_s, s.wrist_ds_on_s, s.pelvis_mfg_on_s});
-}
-
 }  // namespace golfdrive::scenarios

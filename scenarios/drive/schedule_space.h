@@ -93,9 +93,6 @@ public:
   /// the pairs (a's lower <= b's lower, a's upper <= b's upper), so the
   /// result stays inside the box. Identity on feasible points.
   std::vector<double> repair(const std::vector<double>& x) const;
-  /// Earliest downswing activation of a schedule (the start of the
-  /// downswing for the ball window, Sec. 3.5.3 item 4), s.
-  static double downswingStart(const golfer::ActivationSchedule& s);
 
   struct Pair {
     int earlier, later;  ///< indices into the vector

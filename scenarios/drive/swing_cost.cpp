@@ -60,7 +60,7 @@ SwingOptimizationSetup nominalSetup(const shaft::ClubDescription& club) {
   s.club = club;
   s.club.length_m = units::inToM(46.0);  // Sec. 5.1: length-scaled A1
   s.club_model = "rigid";
-  s.address.tee_height_m = units::inToM(3.5);  // 4 in tee, 0.5 in in the ground (Sec. 5.1)
+  s.address.tee_height_m = TeeSetup{}.ballBottomHeight_m();  // 4 in tee (Sec. 5.1)
   s.space.t_sim_s = s.swing.duration_s;
   return s;
 }
@@ -73,8 +73,7 @@ SwingOptimizationSetup optimizationSetupFrom(const DriveSetup& d) {
   s.address = d.address;
   s.address.tee_height_m = d.tee.ballBottomHeight_m();
   s.swing = d.swing;
-  s.ball = impactBall(d.flight.ball);
-  s.address.ball_radius_m = s.ball.radius_m;
+  s.address.ball_radius_m = d.flight.ball.radius_m();
   s.flight = d.flight;
   s.impact_model = d.impact_model;
   s.start = d.schedule;
@@ -107,9 +106,9 @@ void SwingCost::Worker::imposeImpact(const golfer::GolferSystem& golfer, const S
   const Vec3 n_G = impact::faceCentreNormal(setup.club.head, golfer.headRotation(s));
   impact::ImpactInput in;
   in.head = setup.club.head;
-  in.ball = setup.ball;
+  in.ball = setup.flight.ball;
   in.head_state = golfer.headState(s, setup.club.head.p_HCg_InH);
-  in.p_GBallCentre = p_face + n_G * setup.ball.radius_m;
+  in.p_GBallCentre = p_face + n_G * setup.flight.ball.radius_m();
   try {
     const impact::ImpactResult hit = impact::impact(in, owner->m_impact_model);
     if (!hit.on_face) return;
@@ -129,13 +128,7 @@ void SwingCost::Worker::imposeImpact(const golfer::GolferSystem& golfer, const S
     r.carry_yd = carry;
     r.offline_yd = offline;
     r.apex_yd = units::mToYd(flight.apex_m);
-    const Vec3 v = golfer.faceVelocityInGround(s);
-    DeliveryNumbers& d = r.delivery;
-    d.clubhead_speed_mps = norm(v);
-    d.attack_angle_rad = std::atan2(v.y, std::hypot(v.x, v.z));
-    d.path_rad = std::atan2(v.z, v.x);
-    d.face_angle_rad = std::atan2(n_G.z, n_G.x);
-    d.dynamic_loft_rad = std::atan2(n_G.y, std::hypot(n_G.x, n_G.z));
+    r.delivery = impact::deliveryOfFace(golfer.faceVelocityInGround(s), n_G);
   } catch (const InputError&) {
     // The face is not approaching the ball here (e.g. at the top of the
     // arc): no impact is possible at this point.
@@ -159,7 +152,7 @@ SwingCost::SwingCost(const SwingOptimizationSetup& setup, int workers)
     throw InputError("the address pose did not converge (" + m_pose.status +
                      "); check the club length, tee height and golfer size");
   m_impact_model = impact::impactModel(setup.impact_model);
-  impact::validateBall(setup.ball);
+  impact::validateBall(setup.flight.ball);
   impact::validateClubhead(setup.club.head);
   ballflight::validate(setup.flight);
   for (int w = 0; w < workers; ++w) {
@@ -182,8 +175,8 @@ SwingEvaluation SwingCost::evaluate(const std::vector<double>& x_in, int worker,
   const golfer::ActivationSchedule schedule = m_space.toSchedule(x);
   const ExtraVariableValues extras = m_space.extras(x);
   r.tee_height_m = extras.has_tee_height ? extras.tee_height_m : m_setup.address.tee_height_m;
-  w.ball_centre_height_m = r.tee_height_m + m_setup.ball.radius_m;
-  w.downswing_start_s = ScheduleSpace::downswingStart(schedule);
+  w.ball_centre_height_m = r.tee_height_m + m_setup.flight.ball.radius_m();
+  w.downswing_start_s = golfer::downswingStart_s(schedule);
   w.result = &r;
   w.best_cost = std::numeric_limits<double>::infinity();
   try {
@@ -195,7 +188,7 @@ SwingEvaluation SwingCost::evaluate(const std::vector<double>& x_in, int worker,
       window.direction = golfer::SwingEvent::Direction::Both;
       window.earliest_s = 0.0;  // the downswing start varies per swing: checked in the handler
       const impact::Clubhead head = m_setup.club.head;
-      const double radius = m_setup.ball.radius_m;
+      const double radius = m_setup.flight.ball.radius_m();
       Worker* wp = &w;
       // Zero when a ball touching the face centre is at its teed height.
       window.witness = [wp, head, radius](const golfer::GolferSystem& g, const SimTK::State& s) {

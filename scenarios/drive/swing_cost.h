@@ -53,7 +53,6 @@ struct SwingOptimizationSetup {
   shaft::ClubDescription club;
   golfer::AddressOptions address;  ///< tee height, ball X (the address pose is solved once)
   golfer::SwingSettings swing;     ///< duration = t_sim
-  impact::Ball ball;
   ballflight::FlightParams flight;
   std::string impact_model = impact::kDefaultImpactModel;
   golfer::ActivationSchedule start;
@@ -115,12 +114,6 @@ inline constexpr double kRepairWeight = 1e3;
 /// Eq. 3.16 in yards.
 double driveCost_yd(double carry_yd, double offline_yd);
 
-/// Clubhead delivery at the imposed impact (conventions.md).
-struct DeliveryNumbers {
-  double clubhead_speed_mps = 0, attack_angle_rad = 0, path_rad = 0, face_angle_rad = 0,
-         dynamic_loft_rad = 0;
-};
-
 struct SwingEvaluation {
   double cost = kFailureCost;
   CostLevel level = CostLevel::SimulationFailed;
@@ -131,7 +124,7 @@ struct SwingEvaluation {
   double impact_time_s = 0;
   Vec3 p_GBallCentre_m;           ///< where the ball was (the tee position the swing needs)
   double tee_height_m = 0;        ///< of the window used
-  DeliveryNumbers delivery;
+  impact::Delivery delivery;      ///< at the imposed impact (strike location: `impact`)
   impact::ImpactResult impact;
   ballflight::FlightResult flight;
   double carry_yd = 0, offline_yd = 0, apex_yd = 0;

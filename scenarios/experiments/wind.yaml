@@ -1,8 +1,8 @@
 # Thesis Sec. 5.3, "Effect of wind on optimal launch conditions": still air,
 # a 10 mph headwind (−X) and a 10 mph tailwind (+X), driver A1, the
 # activation timings and the tee height optimised together (the optimize
-# section's optimize_tee_height: the ball's bottom 1-3.5 in above the
-# ground, a 1.5-4 in tee) for carry under the Sec. 3.5.1 cost. Each
+# section's optimize_tee_length: a 1.5-4 in tee, the ball's bottom 1-3.5
+# in above the ground) for carry under the Sec. 3.5.1 cost. Each
 # variant is optimised by optimize_from_nominal.yaml's search around the
 # nominal optimum (3,000 evaluations, about 3 min on two threads;
 # docs/sweep.md says why not from Table 4.4).
@@ -27,7 +27,7 @@ base: ../optimize_from_nominal.yaml
 thesis_source: thesis Tables 5.7-5.9
 variants:
   - name: no_wind
-    set: {club.length_in: 46, optimize.optimize_tee_height: true}
+    set: {club.length_in: 46, optimize.optimize_tee_length: true}
     thesis:  # Tables 5.7-5.9, Nominal (No Wind)
       clubhead_speed_mph: 108.2
       attack_angle_deg: 13.4
@@ -44,7 +44,7 @@ variants:
       ball_z_m: 1.119
       tee_length_in: 3.4
   - name: headwind_10mph
-    set: {club.length_in: 46, optimize.optimize_tee_height: true, weather: {wind_mps: [-4.4704, 0, 0]}}
+    set: {club.length_in: 46, optimize.optimize_tee_length: true, weather: {wind_mps: [-4.4704, 0, 0]}}
     thesis:  # Tables 5.7-5.9, 10 mph Head
       clubhead_speed_mph: 107.4
       attack_angle_deg: 13.5
@@ -61,7 +61,7 @@ variants:
       ball_z_m: 1.135
       tee_length_in: 4.0
   - name: tailwind_10mph
-    set: {club.length_in: 46, optimize.optimize_tee_height: true, weather: {wind_mps: [4.4704, 0, 0]}}
+    set: {club.length_in: 46, optimize.optimize_tee_length: true, weather: {wind_mps: [4.4704, 0, 0]}}
     thesis:  # Tables 5.7-5.9, 10 mph Tail
       clubhead_speed_mph: 108.4
       attack_angle_deg: 11.0

@@ -1,6 +1,7 @@
 # The thesis's default golfer (Sec. 3.1.1): a 174 cm, 73 kg right-handed
-# male, with a 45.75 in rigid driver, ball teed 2 in. Every key is optional;
-# the values here are the code's defaults.
+# male, with a 45.75 in rigid driver. Every key is optional; the values
+# here are the code's defaults. The tee is not the golfer's: a scenario's
+# tee.length_in or golfdrive swing --tee-length-in sets it.
 height_cm: 174
 mass_kg: 73
 head_neck_on_torso: true
@@ -11,7 +12,6 @@ pelvis_damping_Ns_per_m: 800
 pelvis_force_N: 600
 shoulder_torque_split: vector     # T_s the torque vector's magnitude (docs/golfer.md); or sum (Eq. 3.3 as printed)
 address:
-  tee_height_in: 2
   ball_x_mm: 100
   elbow_target_deg: -20
   max_shoulder_adjust_mm: 30

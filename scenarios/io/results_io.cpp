@@ -32,6 +32,24 @@ void addLaunchKeys(nlohmann::json& j, const LaunchConditions& l) {
   j["spin_axis_deg"] = units::radToDeg(std::atan2(l.sidespin_radps, l.backspin_radps));
 }
 
+void addDeliveryKeys(nlohmann::json& j, const impact::Delivery& d, const impact::ImpactResult& strike) {
+  j["clubhead_speed_mph"] = units::mpsToMph(d.clubhead_speed_mps);
+  j["attack_angle_deg"] = units::radToDeg(d.attack_angle_rad);
+  j["club_path_deg"] = units::radToDeg(d.path_rad);
+  j["face_angle_deg"] = units::radToDeg(d.face_angle_rad);
+  j["dynamic_loft_deg"] = units::radToDeg(d.dynamic_loft_rad);
+  j["toe_mm"] = units::mToMm(strike.toe_m);
+  j["up_mm"] = units::mToMm(strike.up_m);
+}
+
+const std::vector<std::string>& deliveryKeys() {
+  static const std::vector<std::string> keys = {"clubhead_speed_mph", "attack_angle_deg",
+                                                "club_path_deg",      "face_angle_deg",
+                                                "dynamic_loft_deg",   "toe_mm",
+                                                "up_mm"};
+  return keys;
+}
+
 void addFlightKeys(nlohmann::json& j, const ballflight::FlightResult& r) {
   j["carry_yd"] = units::mToYd(r.carry_m);
   j["offline_yd"] = units::mToYd(r.offline_m);

@@ -12,6 +12,7 @@
 
 #include "ballflight/ballflight.h"
 #include "core/launch.h"
+#include "impact/impact.h"
 #include "scenarios/config/scenario.h"
 
 namespace golfdrive::scenarios {
@@ -21,6 +22,13 @@ nlohmann::json resultsHeader(const Scenario& s);
 /// ball_speed_mph, launch_angle_deg, launch_direction_deg, backspin_rpm,
 /// sidespin_rpm, spin_axis_deg.
 void addLaunchKeys(nlohmann::json& j, const LaunchConditions& launch);
+/// The clubhead delivery (clubhead_speed_mph, attack_angle_deg,
+/// club_path_deg, face_angle_deg, dynamic_loft_deg) and where the strike
+/// was (toe_mm, up_mm, from the impact).
+void addDeliveryKeys(nlohmann::json& j, const impact::Delivery& delivery,
+                     const impact::ImpactResult& strike);
+/// addDeliveryKeys()'s keys, in its order.
+const std::vector<std::string>& deliveryKeys();
 /// carry_yd, offline_yd, apex_yd, flight_time_s, landing_angle_deg,
 /// landing_speed_mph, landing_spin_rpm.
 void addFlightKeys(nlohmann::json& j, const ballflight::FlightResult& r);

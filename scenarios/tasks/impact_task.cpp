@@ -18,13 +18,7 @@ nlohmann::json impactJson(const impact::Delivery& d, const impact::ImpactResult&
   addLaunchKeys(j, r.launch);
   j["smash_factor"] = r.launch.ball_speed_mps / d.clubhead_speed_mps;
   j["total_spin_rpm"] = radpsToRpm(norm(r.ball_spin_InG));
-  j["clubhead_speed_mph"] = mpsToMph(d.clubhead_speed_mps);
-  j["attack_angle_deg"] = radToDeg(d.attack_angle_rad);
-  j["club_path_deg"] = radToDeg(d.path_rad);
-  j["face_angle_deg"] = radToDeg(d.face_angle_rad);
-  j["dynamic_loft_deg"] = radToDeg(d.dynamic_loft_rad);
-  j["toe_mm"] = mToMm(r.toe_m);
-  j["up_mm"] = mToMm(r.up_m);
+  addDeliveryKeys(j, d, r);
   j["on_face"] = r.on_face;
   j["sliding"] = r.sliding;
   j["cor"] = r.cor;

@@ -87,23 +87,21 @@ json scheduleJson(const golfer::ActivationSchedule& s, const std::string& proven
 }  // namespace
 
 json driveKeyNumbers(const DriveResult& r) {
-  const bool hit = r.impact_found, flown = r.flown;
+  const bool flown = r.flown;
   const auto& l = r.impact.launch;
-  return {{"clubhead_speed_mph", nullable(hit, units::mpsToMph(r.delivery.clubhead_speed_mps))},
-          {"attack_angle_deg", nullable(hit, units::radToDeg(r.delivery.attack_angle_rad))},
-          {"club_path_deg", nullable(hit, units::radToDeg(r.delivery.club_path_rad))},
-          {"face_angle_deg", nullable(hit, units::radToDeg(r.delivery.face_angle_rad))},
-          {"dynamic_loft_deg", nullable(hit, units::radToDeg(r.delivery.dynamic_loft_rad))},
-          {"toe_mm", nullable(hit, units::mToMm(r.impact.toe_m))},
-          {"up_mm", nullable(hit, units::mToMm(r.impact.up_m))},
-          {"ball_speed_mph", nullable(flown, units::mpsToMph(l.ball_speed_mps))},
-          {"launch_angle_deg", nullable(flown, units::radToDeg(l.launch_angle_rad))},
-          {"launch_direction_deg", nullable(flown, units::radToDeg(l.launch_direction_rad))},
-          {"backspin_rpm", nullable(flown, units::radpsToRpm(l.backspin_radps))},
-          {"sidespin_rpm", nullable(flown, units::radpsToRpm(l.sidespin_radps))},
-          {"carry_yd", nullable(flown, units::mToYd(r.flight.carry_m))},
-          {"offline_yd", nullable(flown, units::mToYd(r.flight.offline_m))},
-          {"apex_yd", nullable(flown, units::mToYd(r.flight.apex_m))}};
+  json j = {{"ball_speed_mph", nullable(flown, units::mpsToMph(l.ball_speed_mps))},
+            {"launch_angle_deg", nullable(flown, units::radToDeg(l.launch_angle_rad))},
+            {"launch_direction_deg", nullable(flown, units::radToDeg(l.launch_direction_rad))},
+            {"backspin_rpm", nullable(flown, units::radpsToRpm(l.backspin_radps))},
+            {"sidespin_rpm", nullable(flown, units::radpsToRpm(l.sidespin_radps))},
+            {"carry_yd", nullable(flown, units::mToYd(r.flight.carry_m))},
+            {"offline_yd", nullable(flown, units::mToYd(r.flight.offline_m))},
+            {"apex_yd", nullable(flown, units::mToYd(r.flight.apex_m))}};
+  if (r.impact_found)
+    addDeliveryKeys(j, r.delivery, r.impact);
+  else
+    for (const std::string& key : deliveryKeys()) j[key] = nullptr;
+  return j;
 }
 
 json driveResultsJson(const Scenario& s, const DriveAtAddress& rig, const DriveResult& r) {
@@ -162,12 +160,12 @@ void printDriveSummary(std::ostream& out, const DriveResult& r) {
     out << buf;
     return;
   }
-  const DeliveryReport& d = r.delivery;
+  const impact::Delivery& d = r.delivery;
   std::snprintf(buf, sizeof buf,
                 "Delivery %.1f mph at %.3f s; attack %+.1f deg, path %+.1f deg, face %+.1f deg, "
                 "dynamic loft %.1f deg\n",
                 units::mpsToMph(d.clubhead_speed_mps), r.impact_time_s,
-                units::radToDeg(d.attack_angle_rad), units::radToDeg(d.club_path_rad),
+                units::radToDeg(d.attack_angle_rad), units::radToDeg(d.path_rad),
                 units::radToDeg(d.face_angle_rad), units::radToDeg(d.dynamic_loft_rad));
   out << buf;
   std::snprintf(buf, sizeof buf, "Strike   %.1f mm %s, %.1f mm %s of the face centre%s\n",

@@ -59,12 +59,6 @@ std::vector<std::optional<double>> keyNumbersOf(const std::string& results_path)
   for (const auto& key : sweepKeyNames()) {
     if (unstruck_optimum && key != "tee_length_in" && key != "cost" && key != "evaluations") {
       values.push_back(std::nullopt);
-    } else if (key == "tee_length_in") {
-      // An optimisation reports the ball's bottom above the ground.
-      const auto height_in = numberAt(j, "tee_height_in");
-      values.push_back(j.contains("tee_length_in") ? numberAt(j, key)
-                       : height_in ? std::optional<double>(*height_in + units::mToIn(kTeeInGround_m))
-                                   : std::nullopt);
     } else if (key == "ball_x_m" || key == "ball_z_m") {
       const std::size_t axis = key == "ball_x_m" ? 0 : 2;
       const auto simulate = elementAt(j, "ball_centre_m", axis);

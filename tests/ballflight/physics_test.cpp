@@ -240,7 +240,7 @@ TEST(BallFlightPhysics, AirDensityFromWeather) {
 }
 
 TEST(BallFlightPhysics, BadParametersAreRejected) {
-  const auto start = ballflight::standAloneStart(drive(), ballflight::BallProperties{});
+  const auto start = ballflight::standAloneStart(drive(), Ball{});
   FlightParams p;
   p.air_density_kgm3 = -1.0;
   EXPECT_THROW(fly(p, start), std::exception);

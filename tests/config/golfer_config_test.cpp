@@ -1,5 +1,6 @@
 // Golfer and schedule YAML, and the `golfdrive swing` command.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 
@@ -38,7 +39,6 @@ TEST(GolferYaml, ShippedFilesEqualTheCodeDefaults) {
   EXPECT_NEAR(c.golfer.muscles.pelvis_damping_Ns_per_m, d.golfer.muscles.pelvis_damping_Ns_per_m, 1e-12);
   EXPECT_EQ(c.golfer.muscles.shoulder_split, d.golfer.muscles.shoulder_split);
   EXPECT_NEAR(c.club.length_m, d.club.length_m, 1e-12);
-  EXPECT_NEAR(c.address.tee_height_m, d.address.tee_height_m, 1e-12);
   EXPECT_NEAR(c.address.elbow_target_rad, d.address.elbow_target_rad, 1e-3);
   EXPECT_EQ(c.swing.integrator, d.swing.integrator);
   EXPECT_NEAR(c.swing.sample_interval_s, d.swing.sample_interval_s, 1e-12);
@@ -136,6 +136,14 @@ TEST(SwingCommand, WritesTheSwingCsvAndSummary) {
   EXPECT_NE(json.find("clubhead_speed_at_ball_plane_mph"), std::string::npos);
   EXPECT_NE(json.find("golfdrive_version"), std::string::npos);
   EXPECT_EQ(csv.find("nan"), std::string::npos);
+  // The ball sits on the drive's default tee: 4 in, 0.5 in of it in the
+  // ground, so its centre is 3.5 in + one radius (42.67 mm / 2) up.
+  const nlohmann::json j = nlohmann::json::parse(json);
+  EXPECT_EQ(j["tee_length_in"].get<double>(), 4.0);
+  EXPECT_NEAR(j["address"]["ball_centre_mm"][1].get<double>(), 3.5 * 25.4 + 42.67 / 2, 1e-9);
+  const auto bad = runGolfdrive("swing --tee-length-in 9 --out " + dir);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("--tee-length-in"), std::string::npos) << bad.output;
 }
 
 TEST(SwingCommand, BadInputExitsWithCode2) {

@@ -80,7 +80,7 @@ TEST(SweepFile, NewLeafInAnExistingMapAndNewTopLevelSection) {
   const SweepScenario s = parse("optimize_nominal.yaml",
                                 "  - name: moved\n"
                                 "    set: {tee.ball_z_offset_mm: -20, weather: {wind_mps: [-4.4704, 0, 0]},"
-                                " optimize.optimize_tee_height: true}\n");
+                                " optimize.optimize_tee_length: true}\n");
   const Scenario v = variantScenario(s, 0);
   EXPECT_NEAR(v.drive.tee.ball_z_offset_m, -0.020, 1e-12);
   EXPECT_NEAR(v.drive.flight.wind.velocity_mps_InG.x, -4.4704, 1e-12);

@@ -34,7 +34,7 @@ const DriveAtAddress& rig() {
 golfer::SwingEvent ballPlaneEvent() {
   golfer::SwingEvent plane;
   plane.direction = golfer::SwingEvent::Direction::Rising;
-  plane.earliest_s = downswingStart_s(rigidSetup().schedule);
+  plane.earliest_s = golfer::downswingStart_s(rigidSetup().schedule);
   const double x0 = rig().pose.p_GFaceCentre_m.x;
   plane.witness = [x0](const golfer::GolferSystem& g, const SimTK::State& s) {
     return g.faceCentreInGround(s).x - x0;

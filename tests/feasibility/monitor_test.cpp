@@ -27,11 +27,6 @@ BallWindow windowOf(const AddressPose& p) {
   w.ball_centre_height_m = p.p_GBallCentre_m.y;
   return w;
 }
-// The downswing starts with the first downswing generator (swing.cpp's rule).
-double downswingStart(const ActivationSchedule& s) {
-  return std::min({s.pelvis_bs_off_s, s.torso_bs_off_s, s.shoulder_ds_on_s});
-}
-
 void setQ(GolferSystem& g, Coord c, double v) {
   // Universal joints carry two coordinates; their second has mobility 1.
   const SimTK::MobilizedBody& b = g.coordinateBody(c);
@@ -44,7 +39,7 @@ void setQ(GolferSystem& g, Coord c, double v) {
 
 FeasibilityReport observeAddress(GolferSystem& g, std::vector<double>* clearances = nullptr) {
   g.system().realize(g.state(), SimTK::Stage::Velocity);
-  FeasibilityMonitor m(g, windowOf(address()), downswingStart(ActivationSchedule{}));
+  FeasibilityMonitor m(g, windowOf(address()), downswingStart_s(ActivationSchedule{}));
   m.observe(g, g.state());
   if (clearances) *clearances = m.pairClearances_m();
   return m.report();
@@ -63,7 +58,7 @@ TEST(FeasibilityAddress, TheSolvedAddressPoseIsFeasible) {
   EXPECT_FALSE(r.ground_contact);
   // Before the downswing no window distance is recorded.
   EXPECT_EQ(r.min_window_distance_m, 1e9);
-  FeasibilityMonitor m(g, windowOf(address()), downswingStart(ActivationSchedule{}));
+  FeasibilityMonitor m(g, windowOf(address()), downswingStart_s(ActivationSchedule{}));
   ASSERT_EQ(clear.size(), m.pairNames().size());
   for (size_t i = 0; i < clear.size(); ++i) {
     std::printf("  %-32s %7.3f m\n", m.pairNames()[i].c_str(), clear[i]);
@@ -180,13 +175,13 @@ const SwingRun& table44Swing() {
                                [&](const GolferSystem& g, const SimTK::State& st) {
                                  if (!all) {
                                    all = std::make_unique<FeasibilityMonitor>(
-                                       g, windowOf(address()), downswingStart(s), follow_through);
+                                       g, windowOf(address()), downswingStart_s(s), follow_through);
                                    back = std::make_unique<FeasibilityMonitor>(
-                                       g, windowOf(address()), downswingStart(s), follow_through);
+                                       g, windowOf(address()), downswingStart_s(s), follow_through);
                                    to_impact = std::make_unique<FeasibilityMonitor>(
-                                       g, wide, downswingStart(s));
+                                       g, wide, downswingStart_s(s));
                                    missed = std::make_unique<FeasibilityMonitor>(
-                                       g, windowOf(address()), downswingStart(s));
+                                       g, windowOf(address()), downswingStart_s(s));
                                  }
                                  all->observe(g, st);
                                  to_impact->observe(g, st);
@@ -261,7 +256,7 @@ TEST(FeasibilitySwing, ChecksEndWhenTheFaceHasGoneThroughTheWindow) {
   EXPECT_LT(run.missed.checks_ended_s, 0.0);  // missed the window: checked to the end
   EXPECT_EQ(run.missed.rom_excess, whole.rom_excess);
   ASSERT_EQ(to_impact.min_window_distance_m, 0.0);  // went through the wide window
-  ASSERT_GT(to_impact.checks_ended_s, downswingStart(ActivationSchedule{}));
+  ASSERT_GT(to_impact.checks_ended_s, downswingStart_s(ActivationSchedule{}));
   EXPECT_LT(to_impact.checks_ended_s, SwingSettings{}.duration_s);
   std::printf("  checks ended at %.4f s\n", to_impact.checks_ended_s);
   for (int c = 0; c < kNumCoords; ++c) {
@@ -299,7 +294,7 @@ TEST(FeasibilitySwing, WindowDistanceIsAtMostTheBallPlaneCrossingsDistance) {
   EXPECT_GT(r.min_window_distance_m, 0.0);
   // The step chord deviates from the arc by at most a few mm (steps of ~5 ms at ~30 m/s).
   EXPECT_LE(r.min_window_distance_m, at_crossing + 0.005);
-  EXPECT_GE(r.min_window_distance_time_s, downswingStart(ActivationSchedule{}));
+  EXPECT_GE(r.min_window_distance_time_s, downswingStart_s(ActivationSchedule{}));
 }
 
 TEST(FeasibilityMonitor, ResetStartsAFreshSwing) {
@@ -326,14 +321,14 @@ TEST(FeasibilityMonitor, ReusedOnOneSystemReportsTheSameSwingAlike) {
   settings.duration_s = 0.9;  // past the downswing start: every check has data
   const ActivationSchedule s;
   GolferSystem sys(GolferParams{}, club(), address(), s, settings);
-  FeasibilityMonitor m(sys, windowOf(address()), downswingStart(s));
+  FeasibilityMonitor m(sys, windowOf(address()), downswingStart_s(s));
   const auto observer = [&](const GolferSystem& g, const SimTK::State& st) {
     m.observe(g, st);
     return false;
   };
   simulateSwing(sys, observer);
   const FeasibilityReport first = m.report();
-  m.reset(windowOf(address()), downswingStart(s));
+  m.reset(windowOf(address()), downswingStart_s(s));
   simulateSwing(sys, observer);
   const FeasibilityReport& second = m.report();
   EXPECT_GT(first.steps_observed, 50);
@@ -345,7 +340,7 @@ TEST(FeasibilityMonitor, ReusedOnOneSystemReportsTheSameSwingAlike) {
   EXPECT_EQ(second.max_ground_penetration_m, first.max_ground_penetration_m);
   // The downswing was observed (at 0.9 s the head is still high behind).
   EXPECT_LT(first.min_window_distance_m, 1e9);
-  EXPECT_GE(first.min_window_distance_time_s, downswingStart(s));
+  EXPECT_GE(first.min_window_distance_time_s, downswingStart_s(s));
 }
 
 TEST(FeasibilityMonitor, RejectsBadOptions) {

@@ -102,5 +102,28 @@ TEST(Generators, BackswingGeneratorsAre65PercentAnd7PercentOmega) {
   EXPECT_NEAR(generatorOutputs(m, s, 0.5, q, u).active[kPelvisRotation], 0.0, 1e-9);
 }
 
+// The downswing starts with whichever downswing switch comes first: each
+// of the seven, moved 50 ms before all the others, becomes the start, and
+// no backswing or off time moves it.
+TEST(Schedule, DownswingStartIsTheFirstDownswingSwitch) {
+  const ActivationSchedule t44;
+  EXPECT_DOUBLE_EQ(downswingStart_s(t44), 0.742);  // Table 4.4: pelvis off / MFG on
+  double ActivationSchedule::*const switches[] = {
+      &ActivationSchedule::pelvis_bs_off_s, &ActivationSchedule::torso_bs_off_s,
+      &ActivationSchedule::shoulder_ds_on_s, &ActivationSchedule::elbow_ds_on_s,
+      &ActivationSchedule::forearm_ds_on_s, &ActivationSchedule::wrist_ds_on_s,
+      &ActivationSchedule::pelvis_mfg_on_s};
+  for (auto member : switches) {
+    ActivationSchedule s = t44;
+    s.*member = 0.692;
+    EXPECT_DOUBLE_EQ(downswingStart_s(s), 0.692);
+  }
+  ActivationSchedule s = t44;
+  s.elbow_bs_off_s = 0.1;
+  s.wrist_ds_off_s = 0.5;
+  s.shoulder_bs_off_s = 0.2;
+  EXPECT_DOUBLE_EQ(downswingStart_s(s), 0.742);
+}
+
 }  // namespace
 }  // namespace golfdrive::golfer

@@ -43,10 +43,10 @@ TEST(ImpactClosedForm, PlanarCentreStrikeMatchesDataMd) {
       const double V = del.clubhead_speed_mps;
       const double theta = units::degToRad(loft_deg - attack_deg);
       const double m = b.mass_kg, M = h.mass_kg, e = h.cor_at_centre;
-      const double k = b.inertia_kgm2 / (m * b.radius_m * b.radius_m);
+      const double k = b.inertiaOrSolidSphere_kgm2() / (m * b.radius_m() * b.radius_m());
       const double v_n = (1 + e) * V * std::cos(theta) / (1 + m / M);
       const double v_t = V * std::sin(theta) / (1 / k + 1 + m / M + m * d * d / I_y);
-      const double w = v_t / (k * b.radius_m);
+      const double w = v_t / (k * b.radius_m());
       const Vec3& n = r.n_contact_InG;
       // 1e-12 relative: the same formula evaluated two ways, round-off only.
       EXPECT_NEAR(dot(r.ball_velocity_InG, n), v_n, 1e-12 * v_n);

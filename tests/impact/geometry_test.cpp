@@ -62,4 +62,29 @@ TEST(ImpactGeometry, DeliveredSpeedIsTheFaceCentreSpeed) {
   EXPECT_NEAR(std::atan2(n.z, n.x), d.face_angle_rad, 1e-12);
 }
 
+TEST(ImpactGeometry, DeliveryOfTheFaceInvertsStateFromDelivery) {
+  // Whatever the head spin and strike location, the face centre's velocity
+  // and normal of the delivered head state give back the delivery's speed
+  // and four angles (to round-off); strike location and spin stay zero.
+  const Clubhead h;
+  for (const Delivery& d0 : {delivery(100, 10.5), delivery(85, 14, -4, 3, -2, 12, -5),
+                             delivery(120, 6, 5, -6, 4, -20, 8)}) {
+    Delivery d = d0;
+    d.w_GH_InG = {3.0, -15.0, 40.0};
+    HeadState s;
+    Vec3 ball;
+    stateFromDelivery(d, h, Ball{}, s, ball);
+    const Vec3 p_GFc = s.p_GCg - s.R_GH.apply(h.p_HCg_InH);
+    const Vec3 v_fc = s.v_GCg_InG + cross(s.w_GH_InG, p_GFc - s.p_GCg);
+    const Delivery back = deliveryOfFace(v_fc, faceCentreNormal(h, s.R_GH));
+    EXPECT_NEAR(back.clubhead_speed_mps, d.clubhead_speed_mps, 1e-12);
+    EXPECT_NEAR(back.attack_angle_rad, d.attack_angle_rad, 1e-12);
+    EXPECT_NEAR(back.path_rad, d.path_rad, 1e-12);
+    EXPECT_NEAR(back.face_angle_rad, d.face_angle_rad, 1e-12);
+    EXPECT_NEAR(back.dynamic_loft_rad, d.dynamic_loft_rad, 1e-12);
+    EXPECT_EQ(back.toe_m, 0.0);
+    EXPECT_EQ(norm(back.w_GH_InG), 0.0);
+  }
+}
+
 }  // namespace golfdrive::impact

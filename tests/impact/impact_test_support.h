@@ -42,8 +42,8 @@ inline Momenta momenta(const Clubhead& h, double M, const Ball& b, const Vec3& p
   const Vec3 IW = headInertiaTimes(h, s.R_GH, W);
   Momenta p;
   p.linear = v_b * b.mass_kg + V * M;
-  p.angular = cross(p_GBallCm, v_b * b.mass_kg) + w_b * b.inertia_kgm2 + cross(s.p_GCg, V * M) + IW;
-  p.energy_J = 0.5 * b.mass_kg * dot(v_b, v_b) + 0.5 * b.inertia_kgm2 * dot(w_b, w_b) +
+  p.angular = cross(p_GBallCm, v_b * b.mass_kg) + w_b * b.inertiaOrSolidSphere_kgm2() + cross(s.p_GCg, V * M) + IW;
+  p.energy_J = 0.5 * b.mass_kg * dot(v_b, v_b) + 0.5 * b.inertiaOrSolidSphere_kgm2() * dot(w_b, w_b) +
                0.5 * M * dot(V, V) + 0.5 * dot(W, IW);
   return p;
 }

@@ -50,7 +50,7 @@ TEST(ScheduleSpace, Table44IsInsideAndFeasibleAndRoundTrips) {
   EXPECT_DOUBLE_EQ(back.trail_ratio_bs, t44.trail_ratio_bs);
   // The downswing starts with the pelvis (0.742 s): Table 4.4's earliest
   // downswing switch.
-  EXPECT_DOUBLE_EQ(ScheduleSpace::downswingStart(t44), 0.742);
+  EXPECT_DOUBLE_EQ(golfer::downswingStart_s(t44), 0.742);
 }
 
 TEST(ScheduleSpace, RepairOfOnePairIsItsProjection) {

@@ -73,7 +73,7 @@ TEST(SwingCost, FeasibleSwingBeatsInfeasibleOne) {
   // centre one radius above the 3.5 in tee height (localised to 1 µs, at
   // 45 m/s under 0.1 mm).
   EXPECT_LT(std::hypot(good.impact.toe_m, good.impact.up_m), 1e-3);
-  EXPECT_NEAR(good.p_GBallCentre_m.y, units::inToM(3.5) + cost.setup().ball.radius_m, 1e-4);
+  EXPECT_NEAR(good.p_GBallCentre_m.y, units::inToM(3.5) + cost.setup().flight.ball.radius_m(), 1e-4);
   // Physical bounds of a driver strike: smash factor 1.3-1.55 (COR 0.83).
   const double smash = good.impact.launch.ball_speed_mps / good.delivery.clubhead_speed_mps;
   EXPECT_GT(smash, 1.3);

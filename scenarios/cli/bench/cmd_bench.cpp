@@ -13,7 +13,7 @@ namespace {
 // Launch conditions spread over what launch monitors see from wedges to
 // drivers, so the figure is not one easy trajectory repeated.
 std::vector<ballflight::BallState> variedShots(int count, unsigned seed,
-                                               const ballflight::BallProperties& ball) {
+                                               const Ball& ball) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> speed(60.0, 185.0), angle(5.0, 32.0), dir(-8.0, 8.0),
       back(1500.0, 10000.0), side(-1500.0, 1500.0);

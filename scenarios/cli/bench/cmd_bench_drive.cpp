@@ -32,9 +32,8 @@ void timeBest(Timing& t, F&& f) {
 }
 
 void benchDrive(const std::string& path, int repeats) {
-  const scenarios::Scenario s =
-      path.empty() ? scenarios::embeddedDefaultScenario() : scenarios::loadScenarioFile(path);
-  if (s.task != "simulate") throw std::invalid_argument("bench drive needs a simulate scenario");
+  const scenarios::Scenario s = scenarios::requireTask(
+      path.empty() ? scenarios::embeddedDefaultScenario() : scenarios::loadScenarioFile(path), "simulate");
   Timing address, drive, run;
   scenarios::DriveResult last;
   const std::string out = (std::filesystem::temp_directory_path() / "golfdrive_bench_drive").string();
