@@ -56,14 +56,17 @@ struct SwingResult {
   double peak_clubhead_speed_mps = 0;
   double pelvis_x_at_top_m = 0, pelvis_x_at_crossing_m = 0;
   double max_loop_error_m = 0;
-  double energy_start_J = 0, energy_end_J = 0;  ///< KE + PE
+  double energy_start_J = 0, energy_end_J = 0;  ///< KE + PE (incl. the shaft's ½ qᵀKq)
   double active_work_J = 0, passive_work_J = 0;
+  /// A flexible shaft's damping and tension-correction work (shaftWork()).
+  double shaft_damping_work_J = 0, shaft_tension_work_J = 0;
   int steps = 0, rejected_steps = 0;
   int realizations = 0, projections = 0;  ///< integrator's evaluation counts
   double wall_s = 0;
   double stopped_at_s = -1;  ///< when the observer ended the swing (< 0: it did not)
   double cpu_s = 0;  ///< process CPU time of the run (wall on a shared machine overstates)
-  /// KE+PE change minus all work, relative to the largest of the terms.
+  /// KE+PE change minus all work (generators, passive torques, the
+  /// shaft's), relative to the largest of the terms.
   double powerBalanceError() const;
 };
 

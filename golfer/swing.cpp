@@ -164,8 +164,10 @@ std::vector<std::string> integratorNames() {
 
 double SwingResult::powerBalanceError() const {
   const double lhs = energy_end_J - energy_start_J;
-  const double rhs = active_work_J + passive_work_J;
-  const double scale = std::max({std::abs(lhs), std::abs(active_work_J), std::abs(passive_work_J)});
+  const double shaft_J = shaft_damping_work_J + shaft_tension_work_J;
+  const double rhs = active_work_J + passive_work_J + shaft_J;
+  const double scale = std::max({std::abs(lhs), std::abs(active_work_J), std::abs(passive_work_J),
+                                 std::abs(shaft_J)});
   return scale > 0 ? std::abs(lhs - rhs) / scale : 0.0;
 }
 
@@ -302,6 +304,9 @@ SwingResult simulateSwing(GolferSystem& golfer, const StepObserver& observer,
   r.energy_end_J = g.system.calcEnergy(s);
   r.active_work_J = g.activeWork(s);
   r.passive_work_J = g.passiveWork(s);
+  const shaft::ShaftWork shaft_work = shaft::shaftWork(g.club, s);
+  r.shaft_damping_work_J = shaft_work.damping_J;
+  r.shaft_tension_work_J = shaft_work.tension_correction_J;
   if (sampling && (r.rows.empty() || r.rows.back()[0] < s.getTime() - 1e-12)) sample(s);
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   r.cpu_s = double(std::clock() - cpu0) / CLOCKS_PER_SEC;

@@ -31,6 +31,14 @@ inline SimTK::Vec3 toSimTK(const golfdrive::Vec3& v) { return {v.x, v.y, v.z}; }
 
 /// What a club added to a multibody system gives back to the golfer and to
 /// the impact event. The bodies are valid for the system they were added to.
+/// Where a flexible shaft integrates its non-conservative work: two Z
+/// variables of the force subsystem (damping, then the tension correction),
+/// allocated when the system's topology is realised.
+struct ShaftWorkSlot {
+  SimTK::SubsystemIndex subsystem;
+  SimTK::ZIndex first;
+};
+
 struct ClubBodies {
   SimTK::MobilizedBody grip;             ///< body carrying the grip (and butt)
   SimTK::Transform X_GripBody_LeadGrip;  ///< frame K of the lead hand in `grip`
@@ -41,6 +49,9 @@ struct ClubBodies {
   /// Bending length of a flexible club (trail-hand clamp to tip); 0 for a
   /// rigid club. Sets the element's valid range (shaftRange()).
   double flexible_length_m = 0.0;
+  /// The flexible shaft's work ledger (shaftWork(), deflection.h); null
+  /// for a rigid club.
+  std::shared_ptr<ShaftWorkSlot> shaft_work;
 };
 
 /// The undeformed club in its grip frame K, for setting up address: where

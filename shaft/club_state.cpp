@@ -8,15 +8,34 @@
 
 namespace golfdrive::shaft {
 
+std::array<double, 5> modalCoordinates(const ClubBodies& b, const SimTK::State& state) {
+  std::array<double, 5> q{};
+  if (b.flexible_length_m <= 0.0 || b.head.getNumQ(state) != kModalCoordinates) return q;
+  for (int i = 0; i < kModalCoordinates; ++i) q[std::size_t(i)] = b.head.getOneQ(state, kModalMobility[i]);
+  return q;
+}
+
+void setModalCoordinate(const ClubBodies& b, SimTK::State& state, int index, double value) {
+  if (b.flexible_length_m <= 0.0 || b.head.getNumQ(state) != kModalCoordinates) return;
+  b.head.setOneQ(state, kModalMobility[index], value);
+}
+
 ShaftRange shaftRange(const ClubBodies& b, const SimTK::State& state) {
   ShaftRange r;
   if (b.flexible_length_m <= 0.0 || b.head.getNumQ(state) != kModalCoordinates) return r;
-  const SimTK::Vector& q = b.head.getQAsVector(state);
+  const std::array<double, 5> q = modalCoordinates(b, state);
   r.tip_deflection_m = std::hypot(q[0], q[2]);
   r.bending_slope_rad = std::hypot(q[1], q[3]);
-  r.within_valid_range = r.tip_deflection_m <= kValidTipDeflectionFraction * b.flexible_length_m &&
-                         r.bending_slope_rad <= kModalSlopeLimit_rad;
+  r.fraction_of_range = std::max(r.tip_deflection_m / (kValidTipDeflectionFraction * b.flexible_length_m),
+                                 r.bending_slope_rad / kModalSlopeLimit_rad);
+  r.within_valid_range = r.fraction_of_range <= 1.0;
   return r;
+}
+
+ShaftWork shaftWork(const ClubBodies& b, const SimTK::State& state) {
+  if (!b.shaft_work || !b.shaft_work->first.isValid()) return {};
+  const SimTK::Vector& z = state.getZ(b.shaft_work->subsystem);
+  return {z[b.shaft_work->first], z[b.shaft_work->first + 1]};
 }
 
 namespace {

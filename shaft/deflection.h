@@ -40,10 +40,33 @@ struct ShaftRange {
   /// Both under their limits (kValidTipDeflectionFraction · flexible
   /// length, kModalSlopeLimit_rad). Always true for a rigid club.
   bool within_valid_range = true;
+  /// The larger of deflection / its limit and slope / its limit: at most 1
+  /// inside the range (0 for a rigid club).
+  double fraction_of_range = 0.0;
 };
+/// A flexible club's five modal coordinates in `state`: lead tip
+/// displacement δy (m) and slope θy (rad), toe-up δz (m) and θz (rad),
+/// twist φ (rad). All zero for a rigid club.
+std::array<double, 5> modalCoordinates(const ClubBodies& bodies, const SimTK::State& state);
+/// Sets modal coordinate `index` (modalCoordinates()'s order) of a flexible
+/// club; no-op for a rigid club.
+void setModalCoordinate(const ClubBodies& bodies, SimTK::State& state, int index, double value);
+
 /// The range reading of `bodies` in `state` (any stage: only q is read), for
 /// a per-sample `shaft_within_valid_range` flag next to shaftDeflection().
 ShaftRange shaftRange(const ClubBodies& bodies, const SimTK::State& state);
+
+/// The shaft's non-conservative work since the swing's start, J: its
+/// stiffness-proportional damping (≤ 0) and the tension correction K_g q,
+/// whose stiffness follows the clamp's motion (geometric_stiffness.h) and
+/// so is not a potential force. With the elastic energy ½ qᵀKq in the
+/// system's potential energy, these close the swing's power balance. Zero
+/// for a rigid club. `state` realised to Dynamics or later (any stage for z).
+struct ShaftWork {
+  double damping_J = 0.0;
+  double tension_correction_J = 0.0;
+};
+ShaftWork shaftWork(const ClubBodies& bodies, const SimTK::State& state);
 
 /// Puts the shaft of `bodies` at its static equilibrium under gravity with
 /// the grip held where `state` has it: every speed of the head set to zero,

@@ -121,9 +121,10 @@ ClubBodies FlexibleClub::addTo(SimTK::SimbodyMatterSubsystem& matter, SimTK::Gen
                                const SimTK::MobilizedBody& lead_hand, const Transform& X_HandK) const {
   SimTK::MobilizedBody::Weld grip(const_cast<SimTK::MobilizedBody&>(lead_hand), X_HandK,
                                   SimTK::Body::Rigid(gripBodyMassInK()), Transform());
-  SimTK::MobilizedBody::FunctionBased head =
-      addModalHead(matter, forces, grip, m_X_K_Clamp, elementParams());
   ClubBodies b;
+  b.shaft_work = std::make_shared<ShaftWorkSlot>();
+  SimTK::MobilizedBody::FunctionBased head =
+      addModalHead(matter, forces, grip, m_X_K_Clamp, elementParams(), b.shaft_work);
   b.grip = grip;
   b.X_GripBody_LeadGrip = Transform();
   b.X_GripBody_TrailGrip = Transform(Vec3(0, -m_rigid.description().hand_spacing_m, 0));

@@ -64,8 +64,9 @@ Function* linearIn(double coefficient) {
 class ModalStiffness : public SimTK::Force::Custom::Implementation {
 public:
   ModalStiffness(const SimTK::MobilizedBody& head, const SimTK::Transform& X_ClampF,
-                 const ModalElementParams& p)
-      : m_head(head), m_X_PF(X_ClampF), m_geometric(p.geometric_stiffness), m_Kg(p.geometric) {
+                 const ModalElementParams& p, std::shared_ptr<ShaftWorkSlot> work)
+      : m_head(head), m_X_PF(X_ClampF), m_geometric(p.geometric_stiffness), m_Kg(p.geometric),
+        m_work(std::move(work)) {
     for (int i = 0; i < 2; ++i)
       for (int j = 0; j < 2; ++j) {
         m_K[i][j] = p.modal.stiffness_y[i][j];
@@ -75,28 +76,50 @@ public:
     m_beta_bending = p.first_bending_rad_s > 0 ? 2.0 * p.bending_damping_ratio / p.first_bending_rad_s : 0.0;
     m_beta_torsion = p.torsion_rad_s > 0 ? 2.0 * p.torsion_damping_ratio / p.torsion_rad_s : 0.0;
   }
+  void realizeTopology(SimTK::State& s) const override {
+    m_work->first = s.allocateZ(m_work->subsystem, Vector(2, 0.0));
+  }
+
+  // The elastic part is a potential force (calcPotentialEnergy); the
+  // damping and tension-correction parts are not: their power integrates
+  // into the work ledger's z (shaftWork()).
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<Vec3>&,
                  Vector& mobility_forces) const override {
-    const Vector& q = m_head.getQAsVector(s);
-    const Vector& u = m_head.getUAsVector(s);
+    const Vector& q_mob = m_head.getQAsVector(s);
+    const Vector& u_mob = m_head.getUAsVector(s);
+    double q[kModalCoordinates], u[kModalCoordinates];
+    for (int i = 0; i < kModalCoordinates; ++i) {
+      q[i] = q_mob[kModalMobility[i]];
+      u[i] = u_mob[kModalMobility[i]];
+    }
     double Kg[2][2] = {};
     if (m_geometric) tensionStiffness(s, Kg);
+    double p_damping = 0.0, p_tension = 0.0;
     for (int i = 0; i < kModalCoordinates; ++i) {
       const double beta = i < 4 ? m_beta_bending : m_beta_torsion;
-      double f = 0.0;
-      for (int j = 0; j < kModalCoordinates; ++j) f -= m_K[i][j] * (q[j] + beta * u[j]);
+      double f_elastic = 0.0, f_damping = 0.0, f_tension = 0.0;
+      for (int j = 0; j < kModalCoordinates; ++j) {
+        f_elastic -= m_K[i][j] * q[j];
+        f_damping -= m_K[i][j] * beta * u[j];
+      }
       if (i < 4) {  // the same tension stiffens both bending planes
         const int plane = i / 2, k = i % 2;
-        f -= Kg[k][0] * q[2 * plane] + Kg[k][1] * q[2 * plane + 1];
+        f_tension = -(Kg[k][0] * q[2 * plane] + Kg[k][1] * q[2 * plane + 1]);
       }
-      m_head.applyOneMobilityForce(s, i, f, mobility_forces);
+      p_damping += f_damping * u[i];
+      p_tension += f_tension * u[i];
+      m_head.applyOneMobilityForce(s, kModalMobility[i], f_elastic + f_damping + f_tension, mobility_forces);
     }
+    Vector& zdot = s.updZDot(m_work->subsystem);
+    zdot[m_work->first] = p_damping;
+    zdot[m_work->first + 1] = p_tension;
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override {
-    const Vector& q = m_head.getQAsVector(s);
+    const Vector& q_mob = m_head.getQAsVector(s);
     double e = 0.0;
     for (int i = 0; i < kModalCoordinates; ++i)
-      for (int j = 0; j < kModalCoordinates; ++j) e += 0.5 * q[i] * m_K[i][j] * q[j];
+      for (int j = 0; j < kModalCoordinates; ++j)
+        e += 0.5 * q_mob[kModalMobility[i]] * m_K[i][j] * q_mob[kModalMobility[j]];
     return e;
   }
 
@@ -127,6 +150,7 @@ private:
   GeometricStiffness m_Kg;
   double m_K[kModalCoordinates][kModalCoordinates] = {};
   double m_beta_bending = 0.0, m_beta_torsion = 0.0;
+  std::shared_ptr<ShaftWorkSlot> m_work;
 };
 
 }  // namespace
@@ -135,7 +159,7 @@ void ModalRangeMonitor::check(const SimTK::State& state) {
   ++m_steps;
   if (m_head.getNumQ(state) != kModalCoordinates) return;
   const Vector& q = m_head.getQAsVector(state);
-  const double tip_m = std::sqrt(q[0] * q[0] + q[2] * q[2]);
+  const double tip_m = std::hypot(q[kModalMobility[0]], q[kModalMobility[2]]);
   m_max_m = std::max(m_max_m, tip_m);
   if (tip_m > m_valid_m) {
     if (m_steps_out++ == 0) m_first_out_s = state.getTime();
@@ -163,30 +187,35 @@ SimTK::MobilizedBody::FunctionBased addModalHead(SimTK::SimbodyMatterSubsystem& 
                                                  SimTK::GeneralForceSubsystem& forces,
                                                  SimTK::MobilizedBody& clamp_body,
                                                  const SimTK::Transform& X_ClampF,
-                                                 const ModalElementParams& p) {
+                                                 const ModalElementParams& p,
+                                                 std::shared_ptr<ShaftWorkSlot> work) {
   // Spatial coordinates in the order FunctionBased takes them: three
   // rotations (about the axes given, body-fixed, in order), then three
   // translations along x, y, z of F.
+  // Mobilities in kModalMobility's order: θy, θz, φ, δy, δz.
+  constexpr int kThetaY = kModalMobility[1], kThetaZ = kModalMobility[3], kPhi = kModalMobility[4],
+                kDeltaY = kModalMobility[0], kDeltaZ = kModalMobility[2];
   Array_<const Function*> functions;
   Array_<Array_<int>> args;
   functions.push_back(linearIn(1.0));   // θy about z
-  args.push_back({1});
+  args.push_back({kThetaY});
   functions.push_back(linearIn(-1.0));  // −θz about y
-  args.push_back({3});
+  args.push_back({kThetaZ});
   functions.push_back(linearIn(1.0));   // φ about x (the deformed tangent)
-  args.push_back({4});
+  args.push_back({kPhi});
   functions.push_back(new AxialTipPosition(p.modal.flexible_length_m, p.modal.foreshortening));
-  args.push_back({0, 1, 2, 3});
+  args.push_back({kDeltaY, kThetaY, kDeltaZ, kThetaZ});  // its arguments in modal order
   functions.push_back(linearIn(1.0));   // δy
-  args.push_back({0});
+  args.push_back({kDeltaY});
   functions.push_back(linearIn(1.0));   // δz
-  args.push_back({2});
+  args.push_back({kDeltaZ});
   const Array_<Vec3> axes = {Vec3(0, 0, 1), Vec3(0, 1, 0), Vec3(1, 0, 0),
                              Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
   SimTK::MobilizedBody::FunctionBased head(clamp_body, X_ClampF, SimTK::Body::Rigid(modalHeadBodyMass(p)),
                                            SimTK::Transform(), kModalCoordinates, functions, args,
                                            axes);
-  SimTK::Force::Custom(forces, new ModalStiffness(head, X_ClampF, p));
+  work->subsystem = forces.getMySubsystemIndex();
+  SimTK::Force::Custom(forces, new ModalStiffness(head, X_ClampF, p, std::move(work)));
   return head;
 }
 

@@ -15,6 +15,17 @@ namespace golfdrive::shaft {
 /// slope θy (rad), toe-up tip displacement δz (m) and slope θz (rad),
 /// tip twist φ (rad).
 inline constexpr int kModalCoordinates = 5;
+/// The mobility of modal coordinate i in the head's mobilizer, whose own
+/// order puts the three rotation angles first (θy, θz, φ: the order the
+/// FunctionBased mobilizer turns through them), then δy, δz. Simbody 3.7's
+/// MobilizedBody::FunctionBased builds the rotation part of Ḣ as if
+/// mobility k were the rate of the k-th rotation (FunctionBasedImpl::
+/// buildHdot takes the first frame's angular velocity from u₀ alone and the
+/// second's from every u but u₂); in any other order its Coriolis
+/// accelerations are wrong once the shaft bends, and a free spinning club
+/// gains or loses about 1 % of its energy in 0.5 s
+/// (tests/shaft/flexible_club_test.cpp).
+inline constexpr int kModalMobility[kModalCoordinates] = {3, 0, 4, 1, 2};
 
 struct ModalElementParams {
   ModalShaft modal;             ///< stiffness, foreshortening, add-on mass
@@ -67,11 +78,14 @@ SimTK::MassProperties modalHeadBodyMass(const ModalElementParams& params);
 /// Adds the head body on its modal mobilizer to `clamp_body`, whose frame
 /// X_ClampF is the clamp (origin on the axis, axes = beam axes B). The head
 /// body's frame is the tip frame (origin at the undeformed-shape tip, beam
-/// axes); it carries the clubhead and the add-on. Returns the head body.
+/// axes); it carries the clubhead and the add-on. Returns the head body;
+/// `work` is where the element's force integrates its damping and
+/// tension-correction work (filled at topology).
 SimTK::MobilizedBody::FunctionBased addModalHead(SimTK::SimbodyMatterSubsystem& matter,
                                                  SimTK::GeneralForceSubsystem& forces,
                                                  SimTK::MobilizedBody& clamp_body,
                                                  const SimTK::Transform& X_ClampF,
-                                                 const ModalElementParams& params);
+                                                 const ModalElementParams& params,
+                                                 std::shared_ptr<ShaftWorkSlot> work);
 
 }  // namespace golfdrive::shaft

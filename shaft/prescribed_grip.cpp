@@ -211,7 +211,8 @@ PrescribedGripResult simulatePrescribedGrip(const ClubDescription& d, const std:
     const Vec3 p_BTip = bodies.X_HeadBody_H * p_HTip;
     r.p_GTip_speed_mps.push_back(bodies.head.findStationVelocityInGround(s, p_BTip).norm());
     if (bodies.head.getNumQ(s) == 5) {
-      const double slope = std::max(std::abs(bodies.head.getOneQ(s, 1)), std::abs(bodies.head.getOneQ(s, 3)));
+      const std::array<double, 5> q = modalCoordinates(bodies, s);
+      const double slope = std::max(std::abs(q[1]), std::abs(q[3]));
       r.max_bending_slope_rad = std::max(r.max_bending_slope_rad, slope);
     }
   };

@@ -11,7 +11,7 @@
 # nominal optimum with this flexible club), by reference.
 # Tee: the 4 in tee with the ball where that swing's centre-face impact
 # sits in the thesis's ball window with this club (`golfdrive window` on a
-# simulate copy of this file: ball offsets 192.2 / -60.3 mm). Find them
+# simulate copy of this file: ball offsets 189.2 / -59.5 mm). Find them
 # again when the schedule changes.
 #
 # Published numbers (signs of conventions.md: the thesis's R is +, L is −).
@@ -39,8 +39,8 @@ schedule: ../schedules/optimised_A2.yaml
 schedule_provenance: golfdrive sweep scenarios/experiments/driver_optimum.yaml, variant A2 (thesis Sec. 3.5 cost)
 tee:
   length_in: 4
-  ball_x_offset_mm: 192.2          # golfdrive window, this schedule and club
-  ball_z_offset_mm: -60.3          # golfdrive window, this schedule and club
+  ball_x_offset_mm: 189.2          # golfdrive window, this schedule and club
+  ball_z_offset_mm: -59.5          # golfdrive window, this schedule and club
 impact:
   model: petersen_mcphee_adjusted
 swing:

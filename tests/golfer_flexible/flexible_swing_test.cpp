@@ -23,12 +23,9 @@ struct Swings {
   int steps_checked = 0, steps_out = 0;
   double max_tip_deflection_m = 0.0, valid_m = 0.0, first_out_s = -1.0;
   Swings() {
-    shaft::ClubDescription d;
-    // Undamped shaft: the golfer's work integrals do not include the
-    // shaft's internal dissipation, so without it the balance is a check
-    // of the whole flexible system (the tension correction's own work,
-    // which is not a potential force, is what remains).
-    d.bending_damping_ratio = d.torsion_damping_ratio = 0.0;
+    // The default shaft: damped (ζ = 0.02) and with the tension
+    // correction, both of whose work the swing's ledger now carries.
+    const shaft::ClubDescription d;
     const auto rigid_club = shaft::makeClubModel("rigid", d);
     const auto flexible_club = shaft::makeClubModel("flexible", d);
     const AddressPose pose = solveAddress(GolferParams{}, *rigid_club, AddressOptions{});
@@ -75,20 +72,25 @@ TEST(FlexibleClubSwing, CompletesWithLoopClosedAndPowerBalanced) {
   EXPECT_LT(r.crossing.time_s, 1.2);
   // As the rigid-club golfer test: the issue asks a loop error <= 1e-6 m.
   EXPECT_LE(r.max_loop_error_m, 1e-6);
-  EXPECT_LT(r.powerBalanceError(), 0.01);
+  // KE + PE (the shaft's ½ qᵀKq included) changes by the work of the
+  // generators, the passive torques and the shaft's damping and tension
+  // correction: 1e-4 relative at the default accuracy 1e-4 (measured
+  // 1e-7; 4e-3 before the element's coordinate order was fixed and the
+  // shaft's work was in the ledger: docs/shaft.md, "Energy").
+  EXPECT_LT(r.powerBalanceError(), 1e-4);
+  EXPECT_LT(r.shaft_damping_work_J, 0.0);   // damping only takes energy out
+  EXPECT_NE(r.shaft_tension_work_J, 0.0);   // the correction acts in a swing
   // The range monitor sees every step. Its reading is printed, not
-  // asserted: this undamped shaft leaves the element's range in the
-  // downswing (≈ 160 mm toe-up at 0.8 s) and the follow-through past the
-  // ball plane (no impact here) whips the head far beyond it, which the
-  // monitor reports; a physical swing-range result needs the shaft damping
-  // and the impact, not this energy check.
+  // asserted: the reference schedule (Table 4.4) drives this shaft far out
+  // of the element's range in the downswing and the follow-through past the
+  // ball plane (docs/shaft.md, "The flexible shaft in the golfer's hands":
+  // the loads come from the golfer's grip motion, not the element).
   EXPECT_GT(w.steps_checked, 10);
   // A flexible shaft changes the delivery by a little, not a lot: the same
   // muscles bring the head to the ball within a few per cent of the speed.
-  // 8 %: from the Table 3.3 address this schedule bends the undamped shaft
-  // out of its element's range from 0.98 s (printed above), and the ball
-  // plane is reached 5.7 % slower than with the rigid club (2.4 % from the
-  // earlier raised-arm address).
+  // 8 %: from the Table 3.3 address this schedule bends the shaft out of
+  // its element's range (printed above), and the ball plane is reached
+  // 4-6 % slower than with the rigid club.
   EXPECT_NEAR(r.crossing.speed_mps / w.rigid.crossing.speed_mps, 1.0, 0.08);
 }
 

@@ -30,7 +30,7 @@ TEST(FlexibleClubAtAddress, SettlesToTheFeStaticDeflectionUnderGravity) {
   // The golfer system starts its shaft at rest under gravity
   // (golfer/system.cpp), not undeformed.
   EXPECT_GT(shaft::shaftRange(b, state).tip_deflection_m, 1e-3);
-  const SimTK::Vector q = b.head.getQAsVector(state);
+  const std::array<double, 5> q = shaft::modalCoordinates(b, state);
 
   golfer.system().realize(state, SimTK::Stage::Position);
   const SimTK::Rotation R_GF = b.grip.getBodyRotation(state) * club.X_K_Clamp().R();
@@ -60,7 +60,7 @@ TEST(FlexibleClubAtAddress, SettlesToTheFeStaticDeflectionUnderGravity) {
   // so a second settle moves nothing.
   shaft::settleShaftAtRest(b, state);
   for (int i = 0; i < shaft::kModalCoordinates; ++i)
-    EXPECT_NEAR(b.head.getOneQ(state, i), q[i], 1e-9);
+    EXPECT_NEAR(shaft::modalCoordinates(b, state)[std::size_t(i)], q[std::size_t(i)], 1e-9);
 
   const shaft::ShaftRange range = shaft::shaftRange(b, state);
   EXPECT_NEAR(range.tip_deflection_m, modal, 1e-12);
@@ -77,13 +77,13 @@ TEST(FlexibleClubAtAddress, RangeFlagTripsAtTheElementLimits) {
   const shaft::ClubBodies& b = golfer.club();
   const double limit_m = shaft::kValidTipDeflectionFraction * b.flexible_length_m;
   EXPECT_GT(b.flexible_length_m, 0.9);  // 45.75 in club, clamp at the trail hand
-  for (int i = 0; i < shaft::kModalCoordinates; ++i) b.head.setOneQ(state, i, 0.0);  // undo the droop
-  b.head.setOneQ(state, 2, 0.99 * limit_m);
+  for (int i = 0; i < 5; ++i) shaft::setModalCoordinate(b, state, i, 0.0);  // undo the droop
+  shaft::setModalCoordinate(b, state, 2, 0.99 * limit_m);
   EXPECT_TRUE(shaft::shaftRange(b, state).within_valid_range);
-  b.head.setOneQ(state, 2, 1.01 * limit_m);
+  shaft::setModalCoordinate(b, state, 2, 1.01 * limit_m);
   EXPECT_FALSE(shaft::shaftRange(b, state).within_valid_range);
-  b.head.setOneQ(state, 2, 0.0);
-  b.head.setOneQ(state, 3, 1.01 * shaft::kModalSlopeLimit_rad);
+  shaft::setModalCoordinate(b, state, 2, 0.0);
+  shaft::setModalCoordinate(b, state, 3, 1.01 * shaft::kModalSlopeLimit_rad);
   EXPECT_FALSE(shaft::shaftRange(b, state).within_valid_range);
   EXPECT_NEAR(shaft::shaftRange(b, state).bending_slope_rad, 1.01 * shaft::kModalSlopeLimit_rad, 1e-12);
 

@@ -99,19 +99,19 @@ TEST(FlexibleClub, FreeVibrationMatchesModalModel) {
   const auto& K = club.modal().stiffness_y;
   const double det = K[0][0] * K[1][1] - K[0][1] * K[1][0];
   const double scale = 0.001 / (K[1][1] / det);
-  rig->bodies.head.setOneQ(s, 0, scale * K[1][1] / det);
-  rig->bodies.head.setOneQ(s, 1, -scale * K[1][0] / det);
+  golfdrive::shaft::setModalCoordinate(rig->bodies, s, 0, scale * K[1][1] / det);
+  golfdrive::shaft::setModalCoordinate(rig->bodies, s, 1, -scale * K[1][0] / det);
   rig->system.realize(s, SimTK::Stage::Dynamics);
   const double e0 = rig->system.calcEnergy(s);
   SimTK::RungeKuttaMersonIntegrator integ(rig->system);
   integ.setAccuracy(1e-9);
   SimTK::TimeStepper ts(rig->system, integ);
   ts.initialize(s);
-  double prev = rig->bodies.head.getOneQ(s, 0), t_prev = 0, t_first = -1, t_last = 0;
+  double prev = golfdrive::shaft::modalCoordinates(rig->bodies, s)[0], t_prev = 0, t_first = -1, t_last = 0;
   int crossings = 0;
   for (int i = 1; i <= 3000; ++i) {
     ts.stepTo(i * 0.0005);
-    const double q = rig->bodies.head.getOneQ(integ.getState(), 0), t = integ.getTime();
+    const double q = golfdrive::shaft::modalCoordinates(rig->bodies, integ.getState())[0], t = integ.getTime();
     if ((prev > 0) != (q > 0)) {
       const double tc = t_prev + (t - t_prev) * prev / (prev - q);
       if (t_first < 0) t_first = tc;
@@ -145,7 +145,7 @@ TEST(FlexibleClub, StaticDeflectionUnderGravityMatchesFe) {
   SimTK::TimeStepper ts(rig->system, integ);
   ts.initialize(s);
   ts.stepTo(4.0);
-  const SimTK::Vector q = rig->bodies.head.getQAsVector(integ.getState());
+  const std::array<double, 5> q = golfdrive::shaft::modalCoordinates(rig->bodies, integ.getState());
   // Gravity in beam axes: x_B = −y_K, y_B = x_K, z_B = z_K.
   const Vec3 g_K = ~R_GK * Vec3(0, -9.81, 0);
   const golfdrive::Vec3 g_B{-g_K[1], g_K[0], g_K[2]};
@@ -163,4 +163,45 @@ TEST(FlexibleClub, IsAClubModelByName) {
   ClubDescription bad;
   bad.bending_damping_ratio = -0.1;
   EXPECT_THROW(golfdrive::shaft::makeClubModel("flexible", bad), std::exception);
+}
+
+// A club thrown spinning through space (a hand on a free joint, no
+// gravity), bent at the start (80-100 mm, 0.1 rad) and undamped: no
+// external force, so its kinetic + elastic energy changes only by the
+// tension correction's work, the one non-potential force of the element
+// (shaftWork()). Measured 1e-11 relative at accuracy 1e-10; with the
+// element's mobilities in their old order (docs/shaft.md, "Energy") it
+// gained 1.1 %, the same at every accuracy.
+TEST(FlexibleClub, SpinningFreeClubBalancesEnergyWithItsWorkLedger) {
+  ClubDescription d;
+  d.bending_damping_ratio = d.torsion_damping_ratio = 0.0;
+  const FlexibleClub club(d);
+  Rig rig;
+  SimTK::MobilizedBody::Free hand(rig.matter.updGround(), SimTK::Transform(),
+                                  SimTK::Body::Rigid(SimTK::MassProperties(0.5, Vec3(0), SimTK::Inertia(1e-3))),
+                                  SimTK::Transform());
+  rig.bodies = club.addTo(rig.matter, rig.forces, hand, SimTK::Transform());
+  rig.system.realizeTopology();
+  SimTK::State s = rig.system.getDefaultState();
+  hand.setUToFitAngularVelocity(s, Vec3(3.0, -25.0, 18.0));
+  hand.setUToFitLinearVelocity(s, Vec3(2.0, 0.0, -1.0));
+  const double q0[5] = {0.08, 0.10, -0.05, -0.06, 0.02};  // δy, θy, δz, θz, φ
+  for (int i = 0; i < 5; ++i) golfdrive::shaft::setModalCoordinate(rig.bodies, s, i, q0[i]);
+  rig.system.realize(s, SimTK::Stage::Acceleration);
+  const double e0 = rig.system.calcEnergy(s);
+  SimTK::RungeKuttaMersonIntegrator integ(rig.system);
+  integ.setAccuracy(1e-10);
+  SimTK::TimeStepper ts(rig.system, integ);
+  ts.initialize(s);
+  ts.stepTo(0.5);
+  const SimTK::State& end = integ.getState();
+  rig.system.realize(end, SimTK::Stage::Acceleration);
+  const golfdrive::shaft::ShaftWork w = golfdrive::shaft::shaftWork(rig.bodies, end);
+  EXPECT_EQ(w.damping_J, 0.0);
+  EXPECT_NE(w.tension_correction_J, 0.0);  // spinning: the correction works
+  const double e1 = rig.system.calcEnergy(end);
+  std::printf("  free spinning club: E0 %.6f J, E1 %.6f J, tension work %.3e J, residual %.3e\n", e0, e1,
+              w.tension_correction_J, (e1 - e0 - w.tension_correction_J) / std::fabs(e0));
+  // 1e-9: three orders above the measured round-off, six below the defect.
+  EXPECT_NEAR(e1 - e0 - w.tension_correction_J, 0.0, 1e-9 * std::fabs(e0));
 }

@@ -106,7 +106,8 @@ std::unique_ptr<Rig> modalRig(const RigSpec& spec, const HubMotion& motion, bool
   p.torsion_rad_s = spec.torsion_rad_s;
   p.geometric_stiffness = geometric_stiffness;
   p.geometric = geometricStiffness(spec.installed, spec.tip, spec.clamp, spec.modal);
-  rig->head = addModalHead(rig->matter, rig->forces, rig->hub, rig->X_HubClamp, p);
+  rig->head = addModalHead(rig->matter, rig->forces, rig->hub, rig->X_HubClamp, p,
+                           std::make_shared<ShaftWorkSlot>());
   rig->system.realizeTopology();
   return rig;
 }

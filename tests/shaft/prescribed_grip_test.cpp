@@ -70,8 +70,8 @@ TEST(ShaftDeflection, ReadsTheModalCoordinates) {
     const ClubBodies b = club->addTo(matter, forces, matter.updGround(), X_GK);
     SimTK::State s = system.realizeTopology();
     if (std::string(model) == "flexible") {
-      b.head.setOneQ(s, 0, 0.012);   // lead
-      b.head.setOneQ(s, 2, -0.007);  // toe down
+      setModalCoordinate(b, s, 0, 0.012);   // lead
+      setModalCoordinate(b, s, 2, -0.007);  // toe down
     }
     system.realize(s, SimTK::Stage::Position);
     auto def = shaftDeflection(b, club->geometry(), tipOf(d), s);
@@ -84,9 +84,9 @@ TEST(ShaftDeflection, ReadsTheModalCoordinates) {
     EXPECT_NEAR(def.lead_m, 0.012, 1e-9);
     EXPECT_NEAR(def.toe_down_m, 0.007, 1e-9);
     EXPECT_NEAR(def.twist_rad, 0.0, 1e-9);  // bending alone turns no twist
-    b.head.setOneQ(s, 0, 0.0);
-    b.head.setOneQ(s, 2, 0.0);
-    b.head.setOneQ(s, 4, 0.05);
+    setModalCoordinate(b, s, 0, 0.0);
+    setModalCoordinate(b, s, 2, 0.0);
+    setModalCoordinate(b, s, 4, 0.05);
     system.realize(s, SimTK::Stage::Position);
     def = shaftDeflection(b, club->geometry(), tipOf(d), s);
     EXPECT_NEAR(def.twist_rad, 0.05, 1e-9);
