@@ -27,12 +27,14 @@ bool insideWindowXZ(const Vec3& p, const Vec3& p_address, double forward, double
 // The least cost the violations seen so far guarantee the whole swing
 // (SwingCost::evaluate's `abandon_above`): the base of the worst level
 // they have reached, -inf while there is none.
-double costFloor(const golfer::FeasibilityReport& f, const SwingOptimizationSetup& setup) {
+double costFloor(const golfer::FeasibilityReport& f, double shaft_range_fraction,
+                 const SwingOptimizationSetup& setup) {
   if (setup.enforce_range_of_motion &&
       std::any_of(f.rom_excess.begin(), f.rom_excess.end(), [](double e) { return e > 0.0; }))
     return kRomBase;
   if (setup.enforce_segment_intersections && f.segment_intersections > 0) return kIntersectionBase;
   if (f.ground_contact) return kGroundBase;
+  if (setup.enforce_shaft_range && shaft_range_fraction > 1.0) return kShaftRangeBase;
   return -std::numeric_limits<double>::infinity();
 }
 
@@ -46,6 +48,7 @@ const char* costLevelName(CostLevel level) {
     case CostLevel::SegmentIntersection: return "segment_intersection";
     case CostLevel::RangeOfMotion: return "range_of_motion";
     case CostLevel::SimulationFailed: return "simulation_failed";
+    case CostLevel::ShaftOutOfRange: return "shaft_out_of_range";
   }
   return "unknown";
 }
@@ -215,7 +218,10 @@ SwingEvaluation SwingCost::evaluate(const std::vector<double>& x_in, int worker,
         *w.system, [&](const golfer::GolferSystem& g, const SimTK::State& s) {
           monitor.observe(g, s);
           const golfer::FeasibilityReport& so_far = monitor.report();
-          if (may_abandon && costFloor(so_far, m_setup) > abandon_above) {
+          if (so_far.checks_ended_s < 0.0)
+            r.max_shaft_range_fraction =
+                std::max(r.max_shaft_range_fraction, shaft::shaftRange(g.club(), s).fraction_of_range);
+          if (may_abandon && costFloor(so_far, r.max_shaft_range_fraction, m_setup) > abandon_above) {
             r.abandoned = true;
             return true;
           }
@@ -250,6 +256,10 @@ SwingEvaluation SwingCost::evaluate(const std::vector<double>& x_in, int worker,
       r.level = CostLevel::GroundContact;
       r.cost = kGroundBase +
                1e5 * std::min(f.max_ground_penetration_m - f.ground_allowance_m, 0.8);
+    } else if (m_setup.enforce_shaft_range && r.max_shaft_range_fraction > 1.0) {
+      r.level = CostLevel::ShaftOutOfRange;
+      // 125 per range of excess, capped below kGroundBase.
+      r.cost = kShaftRangeBase + 125.0 * std::min(r.max_shaft_range_fraction - 1.0, 7.9);
     } else if (r.struck) {
       r.level = CostLevel::Feasible;
       r.cost = std::min(driveCost_yd(r.carry_yd, r.offline_yd), kFeasibleCap);

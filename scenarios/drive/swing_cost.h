@@ -66,6 +66,10 @@ struct SwingOptimizationSetup {
   /// Diagnostic switch, likewise: false skips the segment-intersection
   /// branch (the pairs are still reported).
   bool enforce_segment_intersections = true;
+  /// A flexible shaft must stay inside the modal element's valid range
+  /// until the window is passed (CostLevel::ShaftOutOfRange); false
+  /// reports the excess only.
+  bool enforce_shaft_range = true;
   /// true: the range-of-motion, intersection and ground checks also cover the
   /// follow-through (golfer::FeasibilityOptions::check_follow_through; default: the
   /// swing ends at impact).
@@ -98,11 +102,17 @@ enum class CostLevel : int {
   SegmentIntersection = 3,
   RangeOfMotion = 4,
   SimulationFailed = 5,
+  /// A flexible shaft outside the modal element's valid range before the
+  /// window is passed: not a swing the model can be trusted with, so worse
+  /// than a missed window, in the gap below ground contact
+  /// (kShaftRangeBase; the enum value keeps the older levels' numbers).
+  ShaftOutOfRange = 6,
 };
 const char* costLevelName(CostLevel level);
 
 inline constexpr double kFeasibleCap = 900.0;
 inline constexpr double kWindowBase = 1e3;
+inline constexpr double kShaftRangeBase = 9.01e3;  ///< window misses stay at or below 9e3
 inline constexpr double kGroundBase = 1e4;
 inline constexpr double kIntersectionBase = 1e5;
 inline constexpr double kRomBase = 1e6;
@@ -130,6 +140,9 @@ struct SwingEvaluation {
   double carry_yd = 0, offline_yd = 0, apex_yd = 0;
   // Feasibility figures.
   double min_window_distance_m = 1e9;
+  /// The shaft's largest shaftRange().fraction_of_range before the window
+  /// is passed (0 for a rigid club; > 1: out of range).
+  double max_shaft_range_fraction = 0;
   double max_ground_penetration_m = 0;
   int joints_beyond_rom = 0, segment_intersections = 0;
   std::array<double, golfer::kNumCoords> rom_excess{};  ///< per joint (rad; m for the slider)

@@ -474,6 +474,7 @@ std::string optimizeResultsJson(const SwingOptimizationSetup& setup, const Optim
   feas["intersection_time_s"] = b.intersection_time_s;
   feas["max_ground_penetration_m"] = b.max_ground_penetration_m;
   feas["min_window_distance_m"] = b.min_window_distance_m;
+  feas["max_shaft_range_fraction"] = b.max_shaft_range_fraction;
   feas["window_points"] = b.window_points;
   j["feasibility"] = feas;
   nlohmann::json sched;

@@ -45,10 +45,37 @@ TEST(SwingCost, LevelsLeaveNoOverlap) {
   // below the next level's base, so any feasible swing beats any
   // infeasible one and a less severe failure beats a more severe one.
   EXPECT_LT(kFeasibleCap, kWindowBase);
-  EXPECT_LT(kWindowBase + 1e3 * 8.0, kGroundBase);
+  EXPECT_LT(kWindowBase + 1e3 * 8.0, kShaftRangeBase);
+  EXPECT_LT(kShaftRangeBase + 125.0 * 7.9, kGroundBase);
   EXPECT_LT(kGroundBase + 1e5 * 0.8, kIntersectionBase);
   EXPECT_LT(kIntersectionBase + 1e4 * 50 + 1e4 * 10.0, kRomBase);
   EXPECT_LT(kRomBase + 1e4 * golfer::kNumCoords + 1e4 * 50.0, kFailureCost);
+}
+
+// The optimised nominal schedule swung with the flexible A1: a strike the
+// rigid club makes feasibly, but the shaft passes the element's valid
+// range in the takeaway (173 mm against 148, docs/shaft.md), so the cost
+// ranks it with the invalid swings, graded by how far out it went; with
+// the check off the same swing only reports it. (The flexible club also
+// moves a joint past its range, a worse level: that check is off here.)
+// A rigid club never uses any of the range.
+TEST(SwingCost, ShaftOutOfRangeIsItsOwnLevel) {
+  SwingOptimizationSetup setup = nominalScenarioSetup();
+  setup.club_model = "flexible";
+  setup.enforce_range_of_motion = false;
+  SwingCost flexible(setup, 1);
+  const std::vector<double> x = optimisedNominal(flexible);
+  const SwingEvaluation out = flexible.evaluate(x, 0);
+  ASSERT_EQ(out.level, CostLevel::ShaftOutOfRange) << out.failure;
+  EXPECT_GT(out.max_shaft_range_fraction, 1.0);
+  EXPECT_NEAR(out.cost, kShaftRangeBase + 125.0 * (out.max_shaft_range_fraction - 1.0), 1e-9);
+  setup.enforce_shaft_range = false;
+  SwingCost reporting(setup, 1);
+  const SwingEvaluation reported = reporting.evaluate(x, 0);
+  EXPECT_NE(reported.level, CostLevel::ShaftOutOfRange) << reported.failure;
+  EXPECT_LT(reported.cost, kShaftRangeBase);
+  EXPECT_EQ(reported.max_shaft_range_fraction, out.max_shaft_range_fraction);
+  EXPECT_EQ(sharedCost().evaluate(optimisedNominal(sharedCost()), 0).max_shaft_range_fraction, 0.0);
 }
 
 // The optimised nominal schedule strikes the ball inside the window with a
