@@ -16,6 +16,7 @@
 #include "scenarios/config/scenario.h"
 #include "shaft/shaft.h"
 #include "../common/cli_test_util.h"
+#include "../common/input_error_of.h"
 
 namespace golfdrive::scenarios {
 namespace {
@@ -33,15 +34,7 @@ std::string withTee(const std::string& tee_line) {
   return text;
 }
 
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+std::string errorOf(const std::function<void()>& f) { return testing_util::inputErrorOf(f); }
 
 TEST(OneHome, TeeLengthIsTheOnlyTeeKeyAndConvertsOnce) {
   const Scenario s = parseScenario(withTee("length_in: 3"), "t.yaml");

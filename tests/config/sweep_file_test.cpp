@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "../common/input_error_of.h"
 #include "core/input_error.h"
 #include "core/units.h"
 #include "scenarios/config/sweep_variant.h"
@@ -31,14 +32,7 @@ Scenario variantScenario(const SweepScenario& sweep, std::size_t i) {
   return parseVariantScenario(sweep, i, variantScenarioText(sweep, i), "variant.yaml");
 }
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no InputError";
-}
+std::string errorOf(const std::function<void()>& f) { return testing_util::inputErrorOf(f); }
 
 TEST(SweepFile, ReadsVariantsTheirOverridesAndThesisNumbers) {
   const SweepScenario s = parse("optimize_nominal.yaml",
