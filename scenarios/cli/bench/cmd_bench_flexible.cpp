@@ -154,7 +154,7 @@ void benchFlexible(const BenchOptions& o) {
                 units::mpsToMph(x->crossing.speed_mps), x->max_loop_error_m, x->powerBalanceError());
   }
   std::printf("  the modes kept cost %.2fx the steps and %.2fx the CPU time of the rigid club "
-              "(target: flexible <= 300 ms)\n",
+              "(target: flexible <= 1.5x the rigid club's CPU)\n",
               double(f.steps) / std::max(1, r.steps), f.cpu_s / std::max(1e-9, r.cpu_s));
   if (!o.trace.empty())
   {
