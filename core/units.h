@@ -16,6 +16,7 @@ inline constexpr double kMetresPerFoot = 0.3048;            // exact
 inline constexpr double kRadPerSecondPerRpm = 2.0 * kPi / 60.0;
 inline constexpr double kRadPerDegree = kPi / 180.0;
 inline constexpr double kKilogramsPerGram = 1e-3;
+inline constexpr double kKgm2PerGcm2 = 1e-7;  // 1e-3 kg × 1e-4 m²
 inline constexpr double kKilogramsPerOunce = 0.028349523125;  // avoirdupois, exact
 inline constexpr double kPascalsPerHectopascal = 100.0;
 inline constexpr double kKelvinAtZeroCelsius = 273.15;
@@ -39,5 +40,7 @@ constexpr double ozToKg(double oz) { return oz * kKilogramsPerOunce; }
 constexpr double kgToOz(double kg) { return kg / kKilogramsPerOunce; }
 constexpr double celsiusToKelvin(double c) { return c + kKelvinAtZeroCelsius; }
 constexpr double hpaToPa(double hpa) { return hpa * kPascalsPerHectopascal; }
+constexpr double gcm2ToKgm2(double gcm2) { return gcm2 * kKgm2PerGcm2; }
+constexpr double kgm2ToGcm2(double kgm2) { return kgm2 / kKgm2PerGcm2; }
 
 }  // namespace golfdrive::units

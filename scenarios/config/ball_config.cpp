@@ -5,11 +5,10 @@
 namespace golfdrive::scenarios {
 
 Ball readBall(const YamlMap& m) {
-  constexpr double kKgm2PerGcm2 = 1e-7;  // 1e-3 kg · 1e-4 m²
   Ball ball;
   ball.mass_kg = units::gToKg(m.number("mass_g", {1.0, 200.0}, units::kgToG(ball.mass_kg)));
   ball.diameter_m = units::mmToM(m.number("diameter_mm", {10.0, 200.0}, units::mToMm(ball.diameter_m)));
-  if (m.has("inertia_gcm2")) ball.inertia_kgm2 = m.number("inertia_gcm2", {1.0, 1000.0}) * kKgm2PerGcm2;
+  if (m.has("inertia_gcm2")) ball.inertia_kgm2 = units::gcm2ToKgm2(m.number("inertia_gcm2", {1.0, 1000.0}));
   m.finish();
   const BallProblem p = findBallProblem(ball);
   if (!p.field.empty()) {

@@ -13,21 +13,18 @@ using units::mmToM;
 using units::mToMm;
 using units::radToDeg;
 
-// g·cm² <-> kg·m²: 1e-3 kg × 1e-4 m².
-constexpr double kKgm2PerGcm2 = 1e-7;
-
 Vec3 mmToM(const Vec3& v) { return {units::mmToM(v.x), units::mmToM(v.y), units::mmToM(v.z)}; }
 Vec3 mToMm(const Vec3& v) { return {units::mToMm(v.x), units::mToMm(v.y), units::mToMm(v.z)}; }
 
 impact::InertiaTensor readInertia(const YamlMap& m, const impact::InertiaTensor& d) {
   const Range moment{0.0, 1e5}, product{-1e5, 1e5};
   impact::InertiaTensor I;
-  I.xx = m.number("xx", moment, d.xx / kKgm2PerGcm2) * kKgm2PerGcm2;
-  I.yy = m.number("yy", moment, d.yy / kKgm2PerGcm2) * kKgm2PerGcm2;
-  I.zz = m.number("zz", moment, d.zz / kKgm2PerGcm2) * kKgm2PerGcm2;
-  I.xy = m.number("xy", product, 0.0) * kKgm2PerGcm2;
-  I.xz = m.number("xz", product, 0.0) * kKgm2PerGcm2;
-  I.yz = m.number("yz", product, 0.0) * kKgm2PerGcm2;
+  I.xx = units::gcm2ToKgm2(m.number("xx", moment, units::kgm2ToGcm2(d.xx)));
+  I.yy = units::gcm2ToKgm2(m.number("yy", moment, units::kgm2ToGcm2(d.yy)));
+  I.zz = units::gcm2ToKgm2(m.number("zz", moment, units::kgm2ToGcm2(d.zz)));
+  I.xy = units::gcm2ToKgm2(m.number("xy", product, 0.0));
+  I.xz = units::gcm2ToKgm2(m.number("xz", product, 0.0));
+  I.yz = units::gcm2ToKgm2(m.number("yz", product, 0.0));
   m.finish();
   return I;
 }

@@ -227,7 +227,6 @@ std::string clubYaml(const ClubConfig& c) {
   const shaft::ClubDescription& d = c.description;
   const shaft::ShaftProfile& s = d.shaft_profile;
   const impact::Clubhead& h = d.head;
-  constexpr double kGcm2PerKgm2 = 1e7;
   std::string o;
   char buf[256];
   auto line = [&](const char* fmt, auto... v) {
@@ -261,8 +260,9 @@ std::string clubYaml(const ClubConfig& c) {
   line("  mass_g: %.10g", units::kgToG(h.mass_kg));
   line("  cg_mm: %s", vecMm(h.p_HCg_InH).c_str());
   const auto& I = h.inertia_about_cg_InH;
-  line("  inertia_gcm2: {xx: %.8g, yy: %.8g, zz: %.8g, xy: %.8g, xz: %.8g, yz: %.8g}", I.xx * kGcm2PerKgm2,
-       I.yy * kGcm2PerKgm2, I.zz * kGcm2PerKgm2, I.xy * kGcm2PerKgm2, I.xz * kGcm2PerKgm2, I.yz * kGcm2PerKgm2);
+  line("  inertia_gcm2: {xx: %.8g, yy: %.8g, zz: %.8g, xy: %.8g, xz: %.8g, yz: %.8g}", units::kgm2ToGcm2(I.xx),
+       units::kgm2ToGcm2(I.yy), units::kgm2ToGcm2(I.zz), units::kgm2ToGcm2(I.xy), units::kgm2ToGcm2(I.xz),
+       units::kgm2ToGcm2(I.yz));
   line("  loft_deg: %.10g", units::radToDeg(h.loft_rad));
   line("  lie_deg: %.10g", units::radToDeg(h.lie_rad));
   line("  face_angle_deg: %.10g", units::radToDeg(h.face_angle_rad));
