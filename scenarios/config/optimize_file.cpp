@@ -32,8 +32,6 @@ void readTeeVariable(const YamlMap& m, ScheduleSpaceOptions& space) {
            "tee_length_max_in must be greater than tee_length_min_in");
 }
 
-
-
 /// The keys of SearchOptions in a run's section or a continuation step,
 /// each defaulting to `defaults`.
 SearchOptions readSearchOptions(const YamlMap& m, const SearchOptions& defaults) {

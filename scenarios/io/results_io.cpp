@@ -42,12 +42,10 @@ void addDeliveryKeys(nlohmann::json& j, const impact::Delivery& d, const impact:
   j["up_mm"] = units::mToMm(strike.up_m);
 }
 
-const std::vector<std::string>& deliveryKeys() {
-  static const std::vector<std::string> keys = {"clubhead_speed_mph", "attack_angle_deg",
-                                                "club_path_deg",      "face_angle_deg",
-                                                "dynamic_loft_deg",   "toe_mm",
-                                                "up_mm"};
-  return keys;
+void addNullDeliveryKeys(nlohmann::json& j) {
+  nlohmann::json keys;
+  addDeliveryKeys(keys, impact::Delivery{}, impact::ImpactResult{});  // the keys, from the one writer
+  for (const auto& item : keys.items()) j[item.key()] = nullptr;
 }
 
 void addFlightKeys(nlohmann::json& j, const ballflight::FlightResult& r) {

@@ -27,8 +27,8 @@ void addLaunchKeys(nlohmann::json& j, const LaunchConditions& launch);
 /// was (toe_mm, up_mm, from the impact).
 void addDeliveryKeys(nlohmann::json& j, const impact::Delivery& delivery,
                      const impact::ImpactResult& strike);
-/// addDeliveryKeys()'s keys, in its order.
-const std::vector<std::string>& deliveryKeys();
+/// addDeliveryKeys()'s keys, each null (no strike).
+void addNullDeliveryKeys(nlohmann::json& j);
 /// carry_yd, offline_yd, apex_yd, flight_time_s, landing_angle_deg,
 /// landing_speed_mph, landing_spin_rpm.
 void addFlightKeys(nlohmann::json& j, const ballflight::FlightResult& r);

@@ -100,7 +100,7 @@ json driveKeyNumbers(const DriveResult& r) {
   if (r.impact_found)
     addDeliveryKeys(j, r.delivery, r.impact);
   else
-    for (const std::string& key : deliveryKeys()) j[key] = nullptr;
+    addNullDeliveryKeys(j);
   return j;
 }
 
