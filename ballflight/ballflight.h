@@ -42,6 +42,10 @@ const std::vector<std::string>& aeroModelNames();
 AeroModel aeroModel(std::string_view name);
 inline constexpr const char* kDefaultAeroModel = "thesis";
 
+/// The strongest wind a flight accepts (m/s, |velocity_mps_InG|): a
+/// storm's gusts; beyond it the ball-flight model's drag data do not reach.
+inline constexpr double kMaxWindSpeed_mps = 50.0;
+
 /// Wind. Constant: `velocity_mps_InG` everywhere. LogLaw: the neutral
 /// atmospheric boundary layer, w(h) = w_ref ln(h/z0) / ln(h_ref/z0) for
 /// h > z0 and 0 below, with w_ref = `velocity_mps_InG` measured at the

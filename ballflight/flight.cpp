@@ -205,7 +205,7 @@ void validate(const FlightParams& p) {
   requireRange("lift_scale", p.aero.lift_scale, 0.0, 10.0);
   requireRange("kinematic_viscosity_m2ps", p.aero.kinematic_viscosity_m2ps, 1e-7, 1e-3);
   if (!isFinite(p.wind.velocity_mps_InG)) throw InputError("ball flight: wind velocity is not finite");
-  requireRange("wind speed (m/s)", norm(p.wind.velocity_mps_InG), 0.0, 50.0);
+  requireRange("wind speed (m/s)", norm(p.wind.velocity_mps_InG), 0.0, kMaxWindSpeed_mps);
   if (p.wind.profile == Wind::Profile::LogLaw) {
     requireRange("wind roughness_length_m", p.wind.roughness_length_m, 1e-4, 2.0);
     requireRange("wind reference_height_m", p.wind.reference_height_m,
@@ -248,14 +248,17 @@ FlightResult fly(const FlightParams& params, const BallState& start) {
     next_sample_t = cfg.sample_interval_s;
   }
 
-  // A ball resting on (or below) the landing height and not rising has
-  // landed already: a zero-speed or downward launch from the ground.
-  if (st.y0.y[kPy] <= landing_height && st.y0.y[kVy] <= 0.0) {
+  // A ball on (or below) the landing height that is not rising and not
+  // being lifted has landed already: a zero-speed or downward launch from
+  // the ground. A level launch (vertical speed 0) with enough backspin
+  // rises on its lift, so the acceleration decides then.
+  derivative(model, st.y0, st.k1);
+  const bool descending = st.y0.y[kVy] < 0.0 || (st.y0.y[kVy] == 0.0 && st.k1.y[kVy] <= 0.0);
+  if (st.y0.y[kPy] <= landing_height && descending) {
     fillLanding(result, start, st.y0, 0.0);
     return result;
   }
 
-  derivative(model, st.y0, st.k1);
   double h = 0.02;  // s; the controller adapts it within the first steps
   double t = 0.0;
   State ytmp;

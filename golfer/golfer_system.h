@@ -8,6 +8,7 @@
 #include <array>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,16 @@ struct SwingResult {
   /// KE+PE change minus all work (generators, passive torques, the
   /// shaft's), relative to the largest of the terms.
   double powerBalanceError() const;
+};
+
+/// The integrator could not go on (a step it could not take, a
+/// non-finite state): what the swing did up to there is kept.
+class IntegrationFailure : public std::runtime_error {
+public:
+  IntegrationFailure(const std::string& what, double time_s, SwingResult partial)
+      : std::runtime_error(what), time_s(time_s), partial(std::move(partial)) {}
+  double time_s;        ///< the last time the integrator reached
+  SwingResult partial;  ///< rows and counts up to time_s
 };
 
 class GolferSystem;

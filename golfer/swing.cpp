@@ -7,6 +7,7 @@
 // to the output times, so the output rate does not change the step count.
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <cmath>
 #include <functional>
@@ -236,6 +237,17 @@ SwingResult simulateSwing(GolferSystem& golfer, const StepObserver& observer,
   };
   if (sampling) sample(s);
 
+  // An integrator failure ends the swing with what it did so far.
+  const auto fail = [&](const std::string& why, const SimTK::Integrator& integ) {
+    r.steps += integ.getNumStepsTaken();
+    r.rejected_steps += integ.getNumErrorTestFailures() + integ.getNumConvergenceTestFailures();
+    r.stopped_at_s = integ.getTime();
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    r.cpu_s = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
+    char at[48];
+    std::snprintf(at, sizeof at, " at t = %.6f s", integ.getTime());
+    throw IntegrationFailure(why + at, integ.getTime(), std::move(r));
+  };
   const std::vector<double> switches = switchTimes(g.gens, schedule);
   const double t_end = settings.duration_s;
   const double t_unlock = schedule.pelvis_mfg_on_s;
@@ -261,7 +273,14 @@ SwingResult simulateSwing(GolferSystem& golfer, const StepObserver& observer,
       const double target = std::min(sampling && settings.sample_interval_s > 0 ? next_sample
                                                                                 : phase_end,
                                      limit);
-      const auto status = integ->stepTo(target, limit);
+      SimTK::Integrator::SuccessfulStepStatus status = SimTK::Integrator::InvalidSuccessfulStepStatus;
+      try {
+        status = integ->stepTo(target, limit);
+      } catch (const InputError&) {
+        throw;  // an event handler's verdict on the input, not a failed step
+      } catch (const std::exception& e) {
+        fail(std::string("the swing's integration failed: ") + e.what(), *integ);
+      }
       const SimTK::State& st = integ->getState();
       if (status == SimTK::Integrator::ReachedReportTime) {
         if (sampling) sample(st);
@@ -290,8 +309,7 @@ SwingResult simulateSwing(GolferSystem& golfer, const StepObserver& observer,
       }
       if (sampling && settings.sample_interval_s == 0) sample(st);
       if (!std::isfinite(st.getY().normRMS()))
-        throw std::runtime_error("swing integration produced a non-finite state at t = " +
-                                 std::to_string(st.getTime()));
+        fail("the swing's integration produced a non-finite state", *integ);
     }
     r.steps += integ->getNumStepsTaken();
     r.realizations += integ->getNumRealizations();

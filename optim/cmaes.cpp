@@ -71,11 +71,9 @@ nlohmann::json saveState(const State& s) {
   j["rng"] = rng.str();
   j["normal"] = normal.str();
   j["x_best"] = s.result.x_best;
-  j["f_best"] = s.result.f_best;
+  j["f_best"] = detail::realToJson(s.result.f_best);
   j["evaluations"] = s.result.evaluations;
-  nlohmann::json history = nlohmann::json::array();
-  for (const auto& e : s.result.history) history.push_back({e.generation, e.index, e.f, e.x});
-  j["history"] = history;
+  j["history"] = detail::historyToJson(s.result.history);
   return j;
 }
 
@@ -92,11 +90,9 @@ void loadState(const nlohmann::json& j, int n, State& s) {
   std::istringstream(j["rng"].get<std::string>()) >> s.rng;
   std::istringstream(j["normal"].get<std::string>()) >> s.normal;
   s.result.x_best = j["x_best"].get<std::vector<double>>();
-  s.result.f_best = j["f_best"];
+  s.result.f_best = detail::realFromJson(j["f_best"]);
   s.result.evaluations = j["evaluations"];
-  s.result.history.clear();
-  for (const auto& e : j["history"])
-    s.result.history.push_back({e[0].get<int>(), e[1].get<int>(), e[3].get<std::vector<double>>(), e[2].get<double>()});
+  s.result.history = detail::historyFromJson(j["history"]);
 }
 
 }  // namespace
@@ -126,7 +122,9 @@ MinimizeResult minimizeCmaes(const WorkerObjective& f, const std::vector<double>
     s.sigma = opt.initial_step;
     s.rng.seed(opt.seed);
     s.result.f_best = std::numeric_limits<double>::infinity();
-    detail::discardJournal(opt.checkpoint_path);
+    // A checkpoint before the first generation: a run killed in it resumes
+    // from here with the journal's evaluations instead of starting over.
+    if (!opt.checkpoint_path.empty()) detail::commitCheckpoint(opt.checkpoint_path, saveState(s).dump());
   }
 
   while (true) {

@@ -64,4 +64,79 @@ void discardJournal(const std::string& path) {
   if (!path.empty()) std::remove(journalPath(path).c_str());
 }
 
+nlohmann::json realToJson(double v) {
+  if (std::isfinite(v)) return v;
+  return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
+}
+
+double realFromJson(const nlohmann::json& j) {
+  if (j.is_number()) return j.get<double>();
+  if (j.is_string()) {
+    const std::string s = j.get<std::string>();
+    if (s == "inf") return std::numeric_limits<double>::infinity();
+    if (s == "-inf") return -std::numeric_limits<double>::infinity();
+    if (s == "nan") return std::numeric_limits<double>::quiet_NaN();
+  }
+  throw std::runtime_error("checkpoint: expected a number, got " + j.dump());
+}
+
+nlohmann::json realsToJson(const std::vector<double>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (double x : v) a.push_back(realToJson(x));
+  return a;
+}
+
+std::vector<double> realsFromJson(const nlohmann::json& j) {
+  std::vector<double> v;
+  for (const auto& x : j) v.push_back(realFromJson(x));
+  return v;
+}
+
+nlohmann::json historyToJson(const std::vector<Evaluation>& history) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& e : history) a.push_back({e.generation, e.index, realToJson(e.f), realsToJson(e.x)});
+  return a;
+}
+
+std::vector<Evaluation> historyFromJson(const nlohmann::json& j) {
+  std::vector<Evaluation> h;
+  for (const auto& e : j) h.push_back({e[0].get<int>(), e[1].get<int>(), realsFromJson(e[3]), realFromJson(e[2])});
+  return h;
+}
+
 }  // namespace golfdrive::optim::detail
+
+namespace golfdrive::optim {
+
+std::string resultToJson(const MinimizeResult& r) {
+  const nlohmann::json j = {{"format", "golfdrive-optimize-stage-1"},
+                            {"x_best", detail::realsToJson(r.x_best)},
+                            {"f_best", detail::realToJson(r.f_best)},
+                            {"evaluations", r.evaluations},
+                            {"cached_evaluations", r.cached_evaluations},
+                            {"generations", r.generations},
+                            {"stop_reason", r.stop_reason},
+                            {"history", detail::historyToJson(r.history)}};
+  return j.dump();
+}
+
+MinimizeResult resultFromJson(const std::string& text) {
+  try {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    if (j.value("format", "") != "golfdrive-optimize-stage-1")
+      throw std::runtime_error("not a finished optimisation stage record");
+    MinimizeResult r;
+    r.x_best = detail::realsFromJson(j.at("x_best"));
+    r.f_best = detail::realFromJson(j.at("f_best"));
+    r.evaluations = j.at("evaluations");
+    r.cached_evaluations = j.value("cached_evaluations", 0);
+    r.generations = j.at("generations");
+    r.stop_reason = j.at("stop_reason");
+    r.history = detail::historyFromJson(j.at("history"));
+    return r;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("not a finished optimisation stage record: ") + e.what());
+  }
+}
+
+}  // namespace golfdrive::optim

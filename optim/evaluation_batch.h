@@ -2,6 +2,8 @@
 // Internal to optim/: evaluating a generation (a batch of candidates) in
 // parallel with a journal, and writing checkpoints atomically; shared by the
 // optimisers so that every one of them resumes without repeating work.
+#include <nlohmann/json.hpp>
+
 #include <string>
 #include <vector>
 
@@ -25,5 +27,17 @@ void commitCheckpoint(const std::string& checkpoint_path, const std::string& tex
 
 /// Removes a stale journal when a run starts afresh.
 void discardJournal(const std::string& checkpoint_path);
+
+/// A checkpoint's real number: JSON has no infinity (nlohmann writes it as
+/// null, which does not read back as a number), and a best value is +inf
+/// until the first evaluation. Finite values stay numbers; the others are
+/// the strings "inf", "-inf", "nan".
+nlohmann::json realToJson(double v);
+double realFromJson(const nlohmann::json& j);
+nlohmann::json realsToJson(const std::vector<double>& v);
+std::vector<double> realsFromJson(const nlohmann::json& j);
+/// The optimisers' common history format [[generation, index, f, x], ...].
+nlohmann::json historyToJson(const std::vector<Evaluation>& history);
+std::vector<Evaluation> historyFromJson(const nlohmann::json& j);
 
 }  // namespace golfdrive::optim::detail

@@ -32,12 +32,11 @@ struct GaState {
 nlohmann::json save(const GaState& s) {
   std::ostringstream rng;
   rng << s.rng;
-  nlohmann::json history = nlohmann::json::array();
-  for (const auto& e : s.result.history) history.push_back({e.generation, e.index, e.f, e.x});
-  return {{"format", "golfdrive-genetic-1"}, {"population", s.population}, {"values", s.values},
-          {"generation", s.generation}, {"rng", rng.str()}, {"best_by_generation", s.best_by_generation},
-          {"x_best", s.result.x_best}, {"f_best", s.result.f_best},
-          {"evaluations", s.result.evaluations}, {"history", history}};
+  return {{"format", "golfdrive-genetic-1"}, {"population", s.population},
+          {"values", detail::realsToJson(s.values)}, {"generation", s.generation}, {"rng", rng.str()},
+          {"best_by_generation", detail::realsToJson(s.best_by_generation)},
+          {"x_best", s.result.x_best}, {"f_best", detail::realToJson(s.result.f_best)},
+          {"evaluations", s.result.evaluations}, {"history", detail::historyToJson(s.result.history)}};
 }
 
 void load(const nlohmann::json& j, std::size_t n, GaState& s) {
@@ -45,15 +44,14 @@ void load(const nlohmann::json& j, std::size_t n, GaState& s) {
   s.population = j["population"].get<std::vector<std::vector<double>>>();
   if (s.population.empty() || s.population[0].size() != n)
     throw std::runtime_error("checkpoint has a different number of variables");
-  s.values = j["values"].get<std::vector<double>>();
+  s.values = detail::realsFromJson(j["values"]);
   s.generation = j["generation"];
   std::istringstream(j["rng"].get<std::string>()) >> s.rng;
-  s.best_by_generation = j["best_by_generation"].get<std::vector<double>>();
+  s.best_by_generation = detail::realsFromJson(j["best_by_generation"]);
   s.result.x_best = j["x_best"].get<std::vector<double>>();
-  s.result.f_best = j["f_best"];
+  s.result.f_best = detail::realFromJson(j["f_best"]);
   s.result.evaluations = j["evaluations"];
-  for (const auto& e : j["history"])
-    s.result.history.push_back({e[0].get<int>(), e[1].get<int>(), e[3].get<std::vector<double>>(), e[2].get<double>()});
+  s.result.history = detail::historyFromJson(j["history"]);
 }
 
 }  // namespace

@@ -32,7 +32,9 @@ double pairedZ(const std::vector<double>& a, const std::vector<double>& b) {
   double var = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i) var += (a[i] - b[i] - mean) * (a[i] - b[i] - mean);
   var /= (n - 1.0);
-  if (var <= 0.0) return mean > 0.0 ? INFINITY : (mean < 0.0 ? -INFINITY : 0.0);
+  // Differences without spread (identical shots) give no estimate of their
+  // own noise, so they are no evidence either way: z = 0, not ±infinity.
+  if (!(var > 0.0) || !(std::sqrt(var) > 1e-12 * std::fabs(mean))) return 0.0;
   return mean / std::sqrt(var / n);
 }
 
@@ -86,16 +88,32 @@ double bayesianCriterion(double rss, std::size_t n, int k) {
 double correlation(const std::vector<double>& x, const std::vector<double>& y) {
   if (x.size() != y.size() || x.empty()) throw std::invalid_argument("correlation: sizes differ or empty");
   const double n = static_cast<double>(x.size());
-  const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n;
-  const double my = std::accumulate(y.begin(), y.end(), 0.0) / n;
+  // Scaled by each sample's largest magnitude first (r does not change):
+  // values near 1e308 would overflow the sums of squares.
+  const auto scaled = [](const std::vector<double>& v) {
+    double m = 0.0;
+    for (double e : v) m = std::max(m, std::fabs(e));
+    std::vector<double> out(v);
+    if (m > 0.0 && std::isfinite(m))
+      for (double& e : out) e /= m;
+    return out;
+  };
+  const std::vector<double> xs = scaled(x), ys = scaled(y);
+  const double mx = std::accumulate(xs.begin(), xs.end(), 0.0) / n;
+  const double my = std::accumulate(ys.begin(), ys.end(), 0.0) / n;
   double sxy = 0.0, sxx = 0.0, syy = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    sxy += (x[i] - mx) * (y[i] - my);
-    sxx += (x[i] - mx) * (x[i] - mx);
-    syy += (y[i] - my) * (y[i] - my);
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    sxy += (xs[i] - mx) * (ys[i] - my);
+    sxx += (xs[i] - mx) * (xs[i] - mx);
+    syy += (ys[i] - my) * (ys[i] - my);
   }
-  if (sxx <= 0.0 || syy <= 0.0) return 0.0;
-  return sxy / std::sqrt(sxx * syy);
+  // A sample whose spread is at the rounding level of its values is
+  // constant: the mean of 30 equal values can miss them by an ulp, and
+  // r of that rounding noise is any number in [-1, 1].
+  const double round_off = 1e-12 * std::sqrt(n);
+  if (!(std::sqrt(sxx) > round_off) || !(std::sqrt(syy) > round_off)) return 0.0;
+  const double r = sxy / std::sqrt(sxx * syy);
+  return std::isfinite(r) ? r : 0.0;
 }
 
 }  // namespace golfdrive::optim

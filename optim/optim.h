@@ -149,6 +149,14 @@ struct MinimizeResult {
   std::vector<Evaluation> history;  ///< every evaluation, in order
 };
 
+/// A result as JSON text (a finished stage's record, format
+/// "golfdrive-optimize-stage-1"), and back. Non-finite values (f_best is
+/// +inf when nothing was evaluated) are the strings "inf", "-inf", "nan":
+/// JSON has no infinity and a null would not read back as a number.
+/// resultFromJson throws std::runtime_error for text that is not one.
+std::string resultToJson(const MinimizeResult& r);
+MinimizeResult resultFromJson(const std::string& text);
+
 /// Called after each generation with the evaluations so far and the best.
 using ProgressCallback = std::function<void(const MinimizeResult& so_far)>;
 

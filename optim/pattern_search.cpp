@@ -24,24 +24,22 @@ struct SearchState {
 };
 
 nlohmann::json save(const SearchState& s) {
-  nlohmann::json history = nlohmann::json::array();
-  for (const auto& e : s.result.history) history.push_back({e.generation, e.index, e.f, e.x});
-  return {{"format", "golfdrive-pattern-search-1"}, {"u", s.u}, {"f", s.f}, {"mesh", s.mesh},
-          {"poll", s.poll}, {"evaluations", s.result.evaluations},
-          {"cached_evaluations", s.result.cached_evaluations}, {"history", history}};
+  return {{"format", "golfdrive-pattern-search-1"}, {"u", s.u}, {"f", detail::realToJson(s.f)},
+          {"mesh", s.mesh}, {"poll", s.poll}, {"evaluations", s.result.evaluations},
+          {"cached_evaluations", s.result.cached_evaluations},
+          {"history", detail::historyToJson(s.result.history)}};
 }
 
 void load(const nlohmann::json& j, SearchState& s) {
   if (j.value("format", "") != "golfdrive-pattern-search-1")
     throw std::runtime_error("not a pattern-search checkpoint");
   s.u = j["u"].get<std::vector<double>>();
-  s.f = j["f"];
+  s.f = detail::realFromJson(j["f"]);
   s.mesh = j["mesh"];
   s.poll = j["poll"];
   s.result.evaluations = j["evaluations"];
   s.result.cached_evaluations = j.value("cached_evaluations", 0);
-  for (const auto& e : j["history"])
-    s.result.history.push_back({e[0].get<int>(), e[1].get<int>(), e[3].get<std::vector<double>>(), e[2].get<double>()});
+  s.result.history = detail::historyFromJson(j["history"]);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 // golfdrive diagnose: what the ball-flight or impact model gets wrong on
 // measured shots, the named cause, the extended model and its held-out gain.
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -35,8 +37,19 @@ void addDiagnoseCommand(CLI::App& app, int& exit_code) {
   addThreadsOption(*cmd, o->task.threads);
   cmd->callback([o, &exit_code] {
     const auto table = scenarios::readCsvFile(o->csv_in);
+    // A line on stderr at most every 2 s: a large export takes minutes
+    // (about 5 ms of flights per shot and candidate).
+    const auto start = std::chrono::steady_clock::now();
+    auto last = start - std::chrono::seconds(10);
+    o->task.progress = [start, last](int done, int total) mutable {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last < std::chrono::seconds(2) && done < total) return;
+      last = now;
+      const double elapsed_s = std::chrono::duration<double>(now - start).count();
+      std::fprintf(stderr, "diagnose: %d of %d models in this round, %.0f s elapsed\n", done, total, elapsed_s);
+    };
     const auto report = scenarios::diagnose(table, o->task);
-    scenarios::writeFileAtomically(o->json_out, scenarios::diagnoseJson(report).dump(2) + "\n");
+    scenarios::writeFileAtomically(o->json_out, scenarios::jsonText(scenarios::diagnoseJson(report), 2) + "\n");
     std::ostringstream text;
     scenarios::printDiagnoseReport(text, report);
     std::cout << text.str();

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "core/input_error.h"
 #include "core/units.h"
@@ -14,7 +15,7 @@ namespace golfdrive::cli {
 namespace {
 
 struct FlightOptions {
-  double ball_speed_mph = -1.0;  // < 0: not given
+  std::optional<double> ball_speed_mph;  // absent: a batch (--csv) or an error
   double launch_angle_deg = 0.0;
   double launch_direction_deg = 0.0;
   double backspin_rpm = 0.0;
@@ -37,8 +38,12 @@ ballflight::FlightParams paramsFrom(const FlightOptions& o) {
                        "+Z right), got " + std::to_string(o.wind_mps.size()) + " numbers");
     for (double w : o.wind_mps)
       if (!(w >= -40.0 && w <= 40.0))
-        throw InputError("--wind: each component must be in [-40, 40] m/s, got " + std::to_string(w));
+        throw InputError("--wind: each component must be in [-40, 40] m/s, got " + numberText(w));
     p.wind.velocity_mps_InG = {o.wind_mps[0], o.wind_mps[1], o.wind_mps[2]};
+    if (norm(p.wind.velocity_mps_InG) > ballflight::kMaxWindSpeed_mps)
+      throw InputError("--wind: wind speed " + numberText(norm(p.wind.velocity_mps_InG)) +
+                       " m/s is out of range: expected at most " +
+                       numberText(ballflight::kMaxWindSpeed_mps) + " m/s");
   }
   return p;
 }
@@ -54,17 +59,24 @@ void runBatch(const FlightOptions& o) {
 
 void runOne(const FlightOptions& o) {
   const ballflight::FlightParams p = paramsFrom(o);
-  if (o.ball_speed_mph < 0.0)
+  if (!o.ball_speed_mph)
     throw InputError("give --ball-speed-mph (one shot) or --csv IN --out OUT (a batch)");
-  const LaunchConditions launch = scenarios::launchFromGolfUnits(
-      o.ball_speed_mph, o.launch_angle_deg, o.launch_direction_deg, o.backspin_rpm, o.sidespin_rpm);
+  LaunchConditions launch;
+  try {
+    launch = scenarios::launchFromGolfUnits(*o.ball_speed_mph, o.launch_angle_deg, o.launch_direction_deg,
+                                            o.backspin_rpm, o.sidespin_rpm);
+  } catch (const InputError& e) {
+    // The ranges speak of the YAML/CSV names; here the user gave options.
+    throw InputError(std::string("options --ball-speed-mph, --launch-angle-deg, --launch-direction-deg, "
+                                 "--backspin-rpm, --sidespin-rpm: ") + e.what());
+  }
   const auto r = ballflight::fly(p, ballflight::standAloneStart(launch, p.ball));
   if (!r.landed) throw InputError("the ball is still in the air after max_flight_time_s");
   if (o.json) {
     nlohmann::json j;
     scenarios::addLaunchKeys(j, launch);
     scenarios::addFlightKeys(j, r);
-    std::cout << j.dump() << "\n";
+    std::cout << scenarios::jsonText(j) << "\n";
   } else {
     scenarios::printLaunchSummary(std::cout, launch);
     scenarios::printFlightSummary(std::cout, r);

@@ -6,6 +6,7 @@
 #include "core/units.h"
 #include "impact/impact.h"
 #include "scenarios/cli/commands.h"
+#include "scenarios/io/results_io.h"
 #include "scenarios/config/clubhead_config.h"
 #include "scenarios/tasks/impact_task.h"
 
@@ -37,7 +38,7 @@ void runImpact(const ImpactOptions& o, bool loft_given) {
   d.up_m = units::mmToM(o.up_mm);
   const impact::ImpactResult r = impact::impactFromDelivery(d, head, ball, impact::impactModel(o.model));
   if (o.json)
-    std::cout << scenarios::impactJson(d, r, o.model).dump() << "\n";
+    std::cout << scenarios::jsonText(scenarios::impactJson(d, r, o.model)) << "\n";
   else
     scenarios::printImpactSummary(std::cout, d, r, o.model);
 }

@@ -11,6 +11,8 @@
 #include "scenarios/config/golfer_config.h"
 
 #include "core/input_error.h"
+#include "core/text_file.h"
+#include "core/version.h"
 #include "core/units.h"
 #include "scenarios/cli/commands.h"
 #include "scenarios/config/club_config.h"
@@ -40,10 +42,14 @@ scenarios::SwingOptimizationSetup setupFor(const OptimizeCliOptions& o,
                        "optimize or simulate), not '" + sc.task + "'");
     if (sc.task == "optimize") options = sc.optimize;  // the command's options override these
     options.seed = static_cast<unsigned long long>(sc.seed);
+    options.problem_identity = "scenario sha256 " + sc.sha256;
     return scenarios::optimizationSetup(sc);
   }
   if (!std::filesystem::exists(o.club_file))
     throw InputError("club file '" + o.club_file + "' not found (give --club FILE)");
+  options.problem_identity =
+      "nominal setup, club file sha256 " +
+      sha256Hex(readInputFile(o.club_file, o.club_file + ": cannot open club file"));
   return scenarios::nominalSetup(scenarios::loadClubFile(o.club_file).description);
 }
 
@@ -60,6 +66,10 @@ void runOptimize(const OptimizeCliOptions& o) {
   if (o.ignore_rom) setup.enforce_range_of_motion = false;
   if (o.ignore_intersections) setup.enforce_segment_intersections = false;
   if (o.check_follow_through) setup.check_follow_through = true;
+  // The cost's switches change the problem, so a resume must match them.
+  options.problem_identity += std::string(o.ignore_rom ? "; range of motion ignored" : "") +
+                              (o.ignore_intersections ? "; segment intersections ignored" : "") +
+                              (o.check_follow_through ? "; follow-through checked" : "");
   const scenarios::OptimizeOutcome out =
       scenarios::runOptimization(setup, options, o.out_dir, o.resume, scenarios::consoleProgress());
   const scenarios::SwingEvaluation& b = out.best;

@@ -60,7 +60,7 @@ int runReferences(const std::string& dir, bool update) {
       failures += report(path, scenarios::compareReference(expected, actual), update) > 0;
     }
     if (update) {
-      scenarios::writeFileAtomically(expected_path, actual.dump(1) + "\n");
+      scenarios::writeFileAtomically(expected_path, scenarios::jsonText(actual, 1) + "\n");
       std::printf("  wrote %s\n", expected_path.c_str());
     }
   }

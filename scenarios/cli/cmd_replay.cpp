@@ -112,9 +112,10 @@ void showInVisualizer(const scenarios::Replay& replay, const std::string& visual
 }
 
 void runReplay(const ReplayOptions& o, int& exit_code) {
-  if (!std::filesystem::is_directory(o.dir)) throw InputError(o.dir + ": no such directory");
+  std::error_code ec;  // a path too long or a loop of links reads as "not there"
+  if (!std::filesystem::is_directory(o.dir, ec)) throw InputError(o.dir + ": no such directory");
   const std::string file = (std::filesystem::path(o.dir) / scenarios::kReplayFileName).string();
-  if (!std::filesystem::is_regular_file(file))
+  if (!std::filesystem::is_regular_file(file, ec))
     throw InputError(file + ": no replay file (golfdrive run writes it into its --out directory)");
   if (o.every < 1) throw InputError("--every " + std::to_string(o.every) + ": must be >= 1");
   const scenarios::Replay replay = scenarios::readReplay(file);

@@ -79,7 +79,7 @@ void runReplay(const ReplayOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const shaft::PrescribedGripResult r = shaft::simulatePrescribedGrip(c.description, c.model, motion, po);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::filesystem::create_directories(o.out);
+  scenarios::createOutputDirectory(o.out);
   scenarios::writeFileAtomically(o.out + "/deflection.csv", scenarios::deflectionCsv(r));
   nlohmann::json j;
   j["version"] = versionString();
@@ -96,7 +96,7 @@ void runReplay(const ReplayOptions& o) {
     j["final"] = {{"time_s", r.time_s.back()}, {"toe_down_mm", units::mToMm(d.toe_down_m)},
                   {"lead_mm", units::mToMm(d.lead_m)}, {"twist_deg", units::radToDeg(d.twist_rad)}};
   }
-  scenarios::writeFileAtomically(o.out + "/replay.json", j.dump(2) + "\n");
+  scenarios::writeFileAtomically(o.out + "/replay.json", scenarios::jsonText(j, 2) + "\n");
   std::printf("%zu samples, %d steps, %.3f s wall -> %s/deflection.csv\n", r.time_s.size(), r.steps, wall_s,
               o.out.c_str());
   if (!r.within_valid_range)
@@ -154,7 +154,7 @@ void runTune(const TuneOptions& o) {
   tuned.description = r.fitted;
   tuned.model = "flexible";
   tuned.name = (start.name.empty() ? std::string("club") : start.name) + ", shaft tuned";
-  std::filesystem::create_directories(o.out);
+  scenarios::createOutputDirectory(o.out);
   scenarios::writeFileAtomically(o.out + "/tuned_club.yaml", scenarios::clubYaml(tuned));
 
   nlohmann::json j;
@@ -191,7 +191,7 @@ void runTune(const TuneOptions& o) {
   j["converged"] = r.converged;
   j["evaluations"] = r.simulations;
   j["wall_s"] = wall_s;
-  scenarios::writeFileAtomically(o.out + "/tuning.json", j.dump(2) + "\n");
+  scenarios::writeFileAtomically(o.out + "/tuning.json", scenarios::jsonText(j, 2) + "\n");
 
   std::printf("shaft tuning: %zu train / %zu test swings, %d iterations, %d simulations, %.1f s wall%s\n",
               r.train.size(), r.test.size(), r.iterations, r.simulations, wall_s,

@@ -70,7 +70,7 @@ void runSwing(const SwingOptions& o) {
   golfer::SwingResult r = golfer::simulateSwing(cfg.golfer, *club, pose, schedule, cfg.swing);
   scenarios::swingTableInGolfUnits(r);
 
-  std::filesystem::create_directories(o.out_dir);
+  scenarios::createOutputDirectory(o.out_dir);
   scenarios::writeFileAtomically(o.out_dir + "/swing.csv", scenarios::swingCsv(r));
   nlohmann::json j;
   j["golfdrive_version"] = versionString();
@@ -98,7 +98,7 @@ void runSwing(const SwingOptions& o) {
   s["integrator_steps"] = r.steps;
   s["wall_s"] = r.wall_s;
   j["swing"] = s;
-  scenarios::writeFileAtomically(o.out_dir + "/swing.json", j.dump(2) + "\n");
+  scenarios::writeFileAtomically(o.out_dir + "/swing.json", scenarios::jsonText(j, 2) + "\n");
   std::printf(
       "golfdrive swing: address %s in %d iterations (%.3f s); swing %d steps in %.3f s\n"
       "  top of backswing %.3f s; clubhead at the ball plane %.3f s, %.1f mph, %.0f mm %s, "

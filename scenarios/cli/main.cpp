@@ -1,10 +1,50 @@
 // golfdrive: the command-line front end. A thin layer: each subcommand
 // parses its options, calls the libraries and reports.
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
+#include <string>
 
 #include "core/input_error.h"
+#include "core/text_file.h"
 #include "core/version.h"
 #include "scenarios/cli/commands.h"
+
+namespace {
+
+// CLI11 reads a number option with strtod's grammar, which also takes
+// hexadecimal ("0x1A" as 26), "nan" and "inf" -- and NaN passes every range
+// check. Refused before parsing, as in the YAML and CSV readers: an
+// argument (or an "--option=value" value, or one of a comma list) that
+// strtod reads whole as a number must be decimal.
+void refuseNonDecimalNumbers(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (arg.rfind("--", 0) == 0) {
+      const auto eq = arg.find('=');
+      if (eq == std::string::npos) continue;
+      arg = arg.substr(eq + 1);
+    }
+    std::size_t start = 0;
+    while (start <= arg.size()) {
+      const std::size_t end = std::min(arg.find(',', start), arg.size());
+      const std::string part = arg.substr(start, end - start);
+      char* stop = nullptr;
+      std::strtod(part.c_str(), &stop);
+      const bool strtod_number = !part.empty() && stop == part.c_str() + part.size();
+      if (strtod_number && !golfdrive::parseDecimal(part))
+        throw golfdrive::InputError(
+            (i > 1 && argv[i - 1][0] == '-' && arg == argv[i] ? std::string(argv[i - 1]) + " " : std::string()) +
+            "argument '" + golfdrive::echoText(argv[i]) + "': '" +
+                                    golfdrive::echoText(part) +
+                                    "' is not a decimal number (hexadecimal, nan and inf are refused)");
+      start = end + 1;
+    }
+  }
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"golfdrive: forward-dynamic simulation of a golf drive"};
@@ -13,6 +53,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   for (const auto& command : golfdrive::cli::registeredCommands()) command.add(app, exit_code);
   try {
+    refuseNonDecimalNumbers(argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
     return app.exit(e);
@@ -21,6 +62,11 @@ int main(int argc, char** argv) {
     return golfdrive::kExitBadInput;
   } catch (const golfdrive::InputError& e) {
     std::cerr << "golfdrive: error: " << e.what() << "\n";
+    return golfdrive::kExitBadInput;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the user gave that the filesystem refuses (too long, a loop of
+    // links, no permission): bad input, named.
+    std::cerr << "golfdrive: error: " << e.path1().string() << ": " << e.code().message() << "\n";
     return golfdrive::kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "golfdrive: internal error: " << e.what() << "\n";

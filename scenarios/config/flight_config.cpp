@@ -1,5 +1,7 @@
 #include "scenarios/config/flight_config.h"
 
+#include <cmath>
+
 #include "core/input_error.h"
 #include "core/units.h"
 #include "scenarios/config/ball_config.h"
@@ -27,6 +29,9 @@ void readWeather(const YamlMap& m, ballflight::FlightParams& p) {
     p.air_density_kgm3 = ballflight::airDensity_kgm3(w);
   }
   p.wind.velocity_mps_InG = m.vector3("wind_mps", {-40.0, 40.0}, p.wind.velocity_mps_InG);
+  if (norm(p.wind.velocity_mps_InG) > ballflight::kMaxWindSpeed_mps)
+    m.fail("wind_mps", "wind speed " + numberText(norm(p.wind.velocity_mps_InG)) +
+                           " m/s is out of range: expected at most " + numberText(ballflight::kMaxWindSpeed_mps));
   const std::string profile = m.choice("wind_profile", {"constant", "log_law"}, "constant");
   p.wind.profile = profile == "log_law" ? ballflight::Wind::Profile::LogLaw
                                         : ballflight::Wind::Profile::Constant;
@@ -51,9 +56,8 @@ void readIntegration(const YamlMap& m, ballflight::FlightParams& p) {
 
 double checked(const char* column, double value, Range r) {
   if (!(value >= r.min && value <= r.max))
-    throw InputError(std::string(column) + " = " + std::to_string(value) +
-                     " is out of range [" + std::to_string(r.min) + ", " +
-                     std::to_string(r.max) + "]");
+    throw InputError(std::string(column) + " = " + numberText(value) +
+                     " is out of range [" + numberText(r.min) + ", " + numberText(r.max) + "]");
   return value;
 }
 
@@ -91,6 +95,13 @@ LaunchConditions launchFromGolfUnits(double ball_speed_mph, double launch_angle_
       checked("launch_direction_deg", launch_direction_deg, launch_range::kLaunchDirectionDeg));
   l.backspin_radps = units::rpmToRadps(checked("backspin_rpm", backspin_rpm, launch_range::kSpinRpm));
   l.sidespin_radps = units::rpmToRadps(checked("sidespin_rpm", sidespin_rpm, launch_range::kSpinRpm));
+  // Each component in range is not enough: the flight takes the spin's
+  // magnitude, up to the same limit.
+  const double total_rpm = std::hypot(backspin_rpm, sidespin_rpm);
+  if (total_rpm > launch_range::kSpinRpm.max)
+    throw InputError("backspin_rpm and sidespin_rpm: total spin " + numberText(total_rpm) +
+                     " rpm is out of range: expected at most " + numberText(launch_range::kSpinRpm.max) +
+                     " rpm");
   return l;
 }
 

@@ -86,6 +86,13 @@ struct OptimizeOptions : SearchOptions {
   /// at a weaker shoulder follows the optimum as the torque rises, where a
   /// search at full strength from Table 4.4 stays outside the ranges.
   std::vector<ContinuationStep> continuation;
+  /// What the run's results depend on besides these options, as its
+  /// caller names it: the scenario's SHA-256 (or the club file's) and any
+  /// switch of the cost. A resumed run refuses a folder whose run had a
+  /// different identity or different options (optimize_task.cpp,
+  /// run_identity.json); the thread count is not part of it (the results
+  /// do not depend on it).
+  std::string problem_identity;
 };
 
 /// Reads a scenario's `optimize:` section: algorithm (cmaes | ga),

@@ -69,11 +69,9 @@ std::vector<std::pair<std::string, double>> readThesisNumbers(const YAML::Node& 
       throw InputError(where + ": not a compared key (one of: " + knownNames(known) + ")");
     }
     const std::string& s = it->second.IsScalar() ? it->second.Scalar() : std::string();
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v))
-      throw InputError(where + ": expected a number, got '" + s + "'");
-    out.emplace_back(key, v);
+    const std::optional<double> v = parseDecimal(s);
+    if (!v) throw InputError(where + ": expected a number, got '" + echoText(s) + "'");
+    out.emplace_back(key, *v);
   }
   return out;
 }
@@ -117,7 +115,7 @@ SweepScenario readSweepScenario(const YamlMap& root, const std::string& sha256, 
   sweep.base_text = readInputFile(sweep.base_path, root.where("base") + ": cannot open '" + sweep.base_path + "'");
   const std::string base_task = YamlMap::loadString(sweep.base_text, sweep.base_path).text("task", "flight");
   if (base_task != "simulate" && base_task != "optimize")
-    root.fail("base", "the base must be a task simulate or optimize scenario, not task " + base_task);
+    root.fail("base", sweep.base_path + " must be a task simulate or optimize scenario, not task " + base_task);
 
   const YAML::Node variants = root.node("variants");
   if (!variants.IsSequence() || variants.size() == 0)

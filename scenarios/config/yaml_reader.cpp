@@ -49,20 +49,45 @@ std::string formatNumber(double v) {
   return buf;
 }
 
-// yaml-cpp keeps the first of two equal keys and drops the second without a
-// word; a repeated key is an error here, so no value is silently ignored.
-void rejectDuplicateKeys(const YAML::Node& node, const std::string& source) {
+// An alias shares its anchor's node, so a walk of the tree visits it once
+// per reference: nine nested levels of nine aliases are 9^9 visits from a
+// 420-byte file. A parameter file has at most a few thousand nodes; a walk
+// past this many is an alias expansion, refused before anything reads it.
+constexpr long kMaxYamlNodes = 100000;
+// A node may alias one of its own ancestors (`a: &x [1, *x]`): a walk then
+// never ends, and recursion exhausts the stack before the node budget.
+// Parameter files nest a few levels; 64 is far beyond any of them.
+constexpr int kMaxYamlDepth = 64;
+
+// Checks, node by node: yaml-cpp keeps the first of two equal keys and drops
+// the second without a word (a repeated key is an error here, so no value is
+// silently ignored), and it ignores explicit tags (`!!str 12` reads as the
+// number 12), so a tag is refused rather than honoured differently from
+// what its writer meant.
+void checkNodes(const YAML::Node& node, const std::string& source, long& visited, int depth = 0) {
+  if (depth > kMaxYamlDepth)
+    throw InputError(source + ":" + std::to_string(node.Mark().line + 1) + ": nesting deeper than " +
+                     std::to_string(kMaxYamlDepth) + " levels (an alias of its own ancestor?)");
+  if (++visited > kMaxYamlNodes)
+    throw InputError(source + ":" + std::to_string(node.Mark().line + 1) +
+                     ": the file expands to more than " + std::to_string(kMaxYamlNodes) +
+                     " YAML nodes (nested aliases?); write the values out");
+  const std::string& tag = node.Tag();
+  if (!tag.empty() && tag != "?" && tag != "!")
+    throw InputError(source + ":" + std::to_string(node.Mark().line + 1) + ": YAML tag '" + tag +
+                     "' is not supported; write the value without a tag");
   if (node.IsMap()) {
     std::set<std::string> seen;
     for (auto it = node.begin(); it != node.end(); ++it) {
+      checkNodes(it->first, source, visited, depth + 1);
       const std::string key = it->first.Scalar();
       if (!seen.insert(key).second)
         throw InputError(source + ":" + std::to_string(it->first.Mark().line + 1) + ": key '" +
                          key + "' appears twice");
-      rejectDuplicateKeys(it->second, source);
+      checkNodes(it->second, source, visited, depth + 1);
     }
   } else if (node.IsSequence()) {
-    for (const auto& item : node) rejectDuplicateKeys(item, source);
+    for (const auto& item : node) checkNodes(item, source, visited, depth + 1);
   }
 }
 
@@ -78,16 +103,27 @@ YamlMap::YamlMap(YamlMap&&) noexcept = default;
 YamlMap& YamlMap::operator=(YamlMap&&) noexcept = default;
 
 YamlMap YamlMap::loadString(const std::string& text, const std::string& source_name) {
+  requireUtf8(text, source_name);
   auto impl = std::make_unique<Impl>();
   impl->source = source_name;
+  std::vector<YAML::Node> documents;
   try {
-    impl->node = YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(source_name + ":" + std::to_string(e.mark.line + 1) +
                      ": YAML syntax error: " + e.msg);
   }
-  if (impl->node.IsNull()) impl->node = YAML::Node(YAML::NodeType::Map);
-  rejectDuplicateKeys(impl->node, source_name);
+  // A second document (after `---`) would be dropped by a single-document
+  // read: refused, so that no value in the file goes unread.
+  if (documents.size() > 1)
+    throw InputError(source_name + ":" + std::to_string(documents[1].Mark().line + 1) +
+                     ": a second YAML document ('---'); a parameter file holds one");
+  if (documents.empty() || documents[0].IsNull())
+    throw InputError(source_name + ":1: the file holds no keys (empty, or only comments); "
+                     "an empty file would silently mean every default");
+  impl->node = documents[0];
+  long visited = 0;
+  checkNodes(impl->node, source_name, visited);
   if (!impl->node.IsMap())
     throw InputError(source_name + ":1: expected a mapping of keys at the top level");
   return YamlMap(std::move(impl));
@@ -127,11 +163,9 @@ double scalarNumber(const YamlMap& map, const YAML::Node& n, const std::string& 
                     const std::string& expected) {
   if (!n.IsScalar()) map.fail(key, "expected " + expected);
   const std::string& s = n.Scalar();
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v))
-    map.fail(key, "expected " + expected + ", got '" + s + "'");
-  return v;
+  const std::optional<double> v = parseDecimal(s);
+  if (!v) map.fail(key, "expected " + expected + ", got '" + echoText(s) + "'");
+  return *v;
 }
 
 }  // namespace
@@ -164,7 +198,7 @@ bool YamlMap::boolean(const std::string& key, bool default_value) const {
   const std::string s = n.IsScalar() ? n.Scalar() : "";
   if (s == "true") return true;
   if (s == "false") return false;
-  fail(key, "expected true or false, got '" + s + "'");
+  fail(key, "expected true or false, got '" + echoText(s) + "'");
 }
 
 std::string YamlMap::text(const std::string& key) const {
@@ -184,7 +218,7 @@ std::string YamlMap::choice(const std::string& key, const std::vector<std::strin
   const std::string v = text(key, default_value);
   for (const auto& a : allowed)
     if (v == a) return v;
-  fail(key, "'" + v + "' is not one of: " + knownNames(allowed));
+  fail(key, "'" + echoText(v) + "' is not one of: " + knownNames(allowed));
 }
 
 std::vector<double> YamlMap::numbers(const std::string& key, Range range, size_t min_count,
@@ -269,7 +303,7 @@ void YamlMap::finishImpl(const Impl& impl) {
     const std::string key = it->first.Scalar();
     if (!impl.read_keys.count(key))
       throw InputError(impl.source + ":" + std::to_string(it->first.Mark().line + 1) +
-                       ": unknown key '" + impl.keyPath(key) + "'");
+                       ": unknown key '" + echoText(impl.keyPath(key)) + "'");
   }
   for (const auto& c : impl.children) finishImpl(*c);
 }

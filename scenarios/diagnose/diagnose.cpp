@@ -3,6 +3,7 @@
 // leaves unexplained (docs/diagnose.md gives the reasoning behind each test).
 #include <algorithm>
 #include <chrono>
+#include <mutex>
 #include <cmath>
 #include <cstdio>
 
@@ -130,8 +131,14 @@ std::vector<CandidateScore> scoreInParallel(const ShotData& d, const std::vector
   std::vector<CandidateScore> out(count);
   DiagnoseOptions serial = options;
   serial.threads = 1;
+  std::mutex progress_mutex;
+  int done = 0;
   optim::parallelFor(count, options.threads, [&](std::size_t k) {
     out[k] = crossValidate(d, extension(k), fold, options.folds, noise_sd, serial);
+    if (options.progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      options.progress(++done, int(count));
+    }
   });
   return out;
 }

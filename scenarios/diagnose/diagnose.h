@@ -78,6 +78,10 @@ struct DiagnoseOptions {
   impact::Clubhead head;             ///< the current (baseline) impact model: head, ball, model
   impact::Ball ball;
   std::string impact_model = impact::kDefaultImpactModel;
+  /// Called after each cross-validated model (baseline, candidates, second
+  /// round) with how many are done and the total known so far; from the
+  /// worker threads, one call at a time. A progress line's source.
+  std::function<void(int done, int total)> progress;
 };
 
 /// Number of measured outputs of either kind (ball flight: the outcome

@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "core/units.h"
+#include "core/input_error.h"
 #include "optim/optim.h"
 #include "scenarios/diagnose/diagnose_internal.h"
 
@@ -50,7 +51,17 @@ Outputs predictFlight(const MeasuredShot& shot, const Extension& ext, const doub
     c->apply(x, p, launch);
     x += c->parameters.size();
   }
-  const auto r = ballflight::fly(p, ballflight::standAloneStart(launch, p.ball));
+  ballflight::FlightResult r;
+  try {
+    r = ballflight::fly(p, ballflight::standAloneStart(launch, p.ball));
+  } catch (const InputError&) {
+    // The candidate's parameters took the flight outside what it accepts
+    // (a spin past its limit, a drag that turns the ball around): the
+    // shot is predicted not to fly at all, a residual as large as the shot
+    // itself, so the fit moves away and a candidate that needs it loses.
+    // The measured shot is not at fault, and the run goes on.
+    return {0.0, 0.0, 0.0, 0.0, 0.0};
+  }
   // A ball not landed within max_flight_time_s keeps its last position:
   // its residuals are then huge and the fit moves away from it.
   return {units::mToYd(r.carry_m), units::mToYd(r.offline_m), units::mToYd(r.apex_m), r.flight_time_s,

@@ -128,13 +128,28 @@ DriveResult simulateDrive(const DriveSetup& setup, const DriveAtAddress& rig,
       observers.on_swing_sample(g, s, run.ballCentreAt(s.getTime()),
                                 run.result.flown ? &run.result.flight : nullptr);
   };
-  r.swing = golfer::simulateSwing(system, on_step, on_sample);
-  swingTableInGolfUnits(r.swing);
-  shaft.appendColumns(r.swing);
-  r.feasibility = monitor.report();
-  r.shaft_range = shaft.worstRange();
-  r.simulated_time_s = r.swing.stopped_at_s >= 0 ? r.swing.stopped_at_s : setup.swing.duration_s;
-  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const auto finish = [&] {
+    swingTableInGolfUnits(r.swing);
+    shaft.appendColumns(r.swing);
+    r.feasibility = monitor.report();
+    r.shaft_range = shaft.worstRange();
+    r.simulated_time_s = r.swing.stopped_at_s >= 0 ? r.swing.stopped_at_s : setup.swing.duration_s;
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  };
+  try {
+    r.swing = golfer::simulateSwing(system, on_step, on_sample);
+  } catch (golfer::IntegrationFailure& failure) {
+    r.swing = std::move(failure.partial);
+    finish();
+    throw DriveFailure(failure.what(), failure.time_s, std::move(r));
+  }
+  finish();
+  // A carry is only a carry once the ball is down (the flight task refuses
+  // the same).
+  if (r.flown && !r.flight.landed)
+    throw InputError("flight: key 'flight.max_flight_time_s': the ball is still in the air after " +
+                     std::to_string(setup.flight.integrator.max_flight_time_s) +
+                     " s; give a longer max_flight_time_s");
   return r;
 }
 

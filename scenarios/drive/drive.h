@@ -10,6 +10,7 @@
 /// system -> swing -> impact -> flight -> DriveResult.
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -102,6 +103,16 @@ struct DriveResult {
   double wall_s = 0.0;
 };
 
+/// The swing's integration failed (golfer::IntegrationFailure): the drive
+/// up to the failure, for a caller that writes it out.
+class DriveFailure : public std::runtime_error {
+public:
+  DriveFailure(const std::string& what, double time_s, DriveResult partial)
+      : std::runtime_error(what), time_s(time_s), partial(std::move(partial)) {}
+  double time_s;
+  DriveResult partial;
+};
+
 /// Observers of a drive beyond its result (e.g. the replay recorder).
 struct DriveObservers {
   /// Each output sample of the swing with the ball's centre then (on its
@@ -113,7 +124,8 @@ struct DriveObservers {
 };
 
 /// Runs swing -> impact -> flight. Throws InputError for a setup the
-/// modules reject; a swing that misses the ball is a result, not an error.
+/// modules reject, DriveFailure when the swing's integration fails; a
+/// swing that misses the ball is a result, not an error.
 DriveResult simulateDrive(const DriveSetup& setup, const DriveAtAddress& rig,
                           const DriveObservers& observers = {});
 

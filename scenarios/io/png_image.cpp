@@ -10,13 +10,17 @@
 namespace golfdrive::scenarios {
 
 void writePng(const std::string& path, const RgbImage& image) {
-  FILE* file = std::fopen(path.c_str(), "wb");
+  // Encoded into "<path>.partial" and renamed into place: a run killed while
+  // a plot is written leaves no truncated PNG under the plot's name.
+  const std::string partial = path + ".partial";
+  FILE* file = std::fopen(partial.c_str(), "wb");
   if (!file) throw InputError(path + ": cannot write (is the directory there and writable?)");
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info || setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
     std::fclose(file);
+    std::remove(partial.c_str());
     throw InputError(path + ": PNG encoding failed");
   }
   png_init_io(png, file);
@@ -27,7 +31,14 @@ void writePng(const std::string& path, const RgbImage& image) {
     png_write_row(png, const_cast<png_bytep>(image.rgb.data() + size_t(row) * image.width * 3));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fclose(file) != 0) throw InputError(path + ": write failed");
+  if (std::fclose(file) != 0) {
+    std::remove(partial.c_str());
+    throw InputError(path + ": write failed (disk full?)");
+  }
+  if (std::rename(partial.c_str(), path.c_str()) != 0) {
+    std::remove(partial.c_str());
+    throw InputError(path + ": cannot rename the finished image into place");
+  }
 }
 
 }  // namespace golfdrive::scenarios

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include "core/input_error.h"
 #include "core/units.h"
@@ -68,6 +69,31 @@ std::string trajectoryCsv(const std::vector<ballflight::TrajectorySample>& sampl
     out += line;
   }
   return out;
+}
+
+namespace {
+void requireFiniteNumbers(const nlohmann::json& j, const std::string& path) {
+  if (j.is_number_float() && !std::isfinite(j.get<double>()))
+    throw std::logic_error("results: non-finite number at '" + path + "'");
+  if (j.is_object())
+    for (const auto& item : j.items()) requireFiniteNumbers(item.value(), path + "." + item.key());
+  if (j.is_array())
+    for (std::size_t i = 0; i < j.size(); ++i) requireFiniteNumbers(j[i], path + "[" + std::to_string(i) + "]");
+}
+}  // namespace
+
+std::string jsonText(const nlohmann::json& j, int indent) {
+  requireFiniteNumbers(j, "");
+  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+void createOutputDirectory(const std::string& dir) {
+  if (dir.empty()) throw InputError("output directory: empty name (give --out DIR)");
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir, ec))
+    throw InputError(dir + ": cannot create the output directory (" +
+                     (ec ? ec.message() : std::string("a file of that name is in the way")) + ")");
 }
 
 void writeFileAtomically(const std::string& path, const std::string& content) {

@@ -36,6 +36,17 @@ void addFlightKeys(nlohmann::json& j, const ballflight::FlightResult& r);
 /// time_s, x_m, y_m, z_m, vx_mps, vy_mps, vz_mps, spin_rate_rpm.
 std::string trajectoryCsv(const std::vector<ballflight::TrajectorySample>& samples);
 
+/// `j` as text (indent as nlohmann::json::dump). A string that is not UTF-8
+/// (a file name from the command line) is written with U+FFFD in place of
+/// its bad bytes instead of failing after the work is done. A non-finite
+/// number would be written as null, which no reader takes back as a
+/// number: it throws std::logic_error naming its key (a bug, not input).
+std::string jsonText(const nlohmann::json& j, int indent = -1);
+
+/// Creates `dir` (and its parents); InputError naming it if that fails (a
+/// path under a file, /proc, no permission, an empty name).
+void createOutputDirectory(const std::string& dir);
+
 /// Writes `<path>.partial`, then renames it to `path`: a reader never sees
 /// a half-written file under the final name. Removes the partial file and
 /// throws InputError if anything fails.

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 #include "core/input_error.h"
 #include "core/text_file.h"
@@ -71,7 +72,7 @@ std::optional<double> CsvTable::number(const Row& row, int c) const {
   const auto [end, ec] = std::from_chars(first, cell.data() + cell.size(), v);
   if (ec != std::errc() || end != cell.data() + cell.size() || !std::isfinite(v))
     throw InputError(where(row) + " column '" + columns[static_cast<size_t>(c)] + "': '" +
-                     std::string(cell) + "' is not a finite number");
+                     echoText(std::string(cell)) + "' is not a finite number");
   return v;
 }
 
@@ -79,6 +80,11 @@ CsvTable parseCsv(std::string text, const std::string& source_name) {
   CsvTable t;
   t.source = source_name;
   t.text = std::move(text);
+  // Text cells (a shot's label) reach results.json, which must be UTF-8.
+  // An export saved in a Windows code page is refused with its row; the
+  // formats read here are documented as UTF-8.
+  requireUtf8(t.text, source_name,
+              "re-save the file as UTF-8 (an export in Latin-1 or Windows-1252 is not read)");
   std::string_view all(t.text);
   if (all.substr(0, 3) == "\xEF\xBB\xBF") all.remove_prefix(3);  // UTF-8 byte-order mark
   int line_no = 0;
@@ -147,8 +153,17 @@ std::vector<MeasuredShot> readMeasuredShots(const CsvTable& t) {
     } catch (const InputError& e) {
       throw InputError(t.where(row) + " " + e.what());
     }
-    for (int i = 0; i < kOutcomeCount; ++i)
-      if (out[i] >= 0) s.outcome[i] = t.number(row, out[i]);
+    for (int i = 0; i < kOutcomeCount; ++i) {
+      if (out[i] < 0) continue;
+      s.outcome[i] = t.number(row, out[i]);
+      const OutcomeRange r = kOutcomeRanges[i];
+      if (s.outcome[i] && !(*s.outcome[i] >= r.min && *s.outcome[i] <= r.max)) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, " column '%s': %g is out of range: expected [%g, %g]",
+                      kOutcomeColumns[i], *s.outcome[i], r.min, r.max);
+        throw InputError(t.where(row) + buf);
+      }
+    }
     shots.push_back(s);
   }
   return shots;

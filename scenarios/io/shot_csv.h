@@ -48,6 +48,14 @@ CsvTable parseCsv(std::string text, const std::string& source_name);
 inline constexpr const char* kOutcomeColumns[] = {"carry_yd", "offline_yd", "apex_yd",
                                                   "flight_time_s", "landing_angle_deg"};
 inline constexpr int kOutcomeCount = 5;
+/// The range a measured outcome may take, in its column's unit: wider than
+/// any golf shot (a 600 yd carry, 60 s in the air) so that only a misread
+/// or a unit mistake is refused, never a real shot.
+struct OutcomeRange {
+  double min, max;
+};
+inline constexpr OutcomeRange kOutcomeRanges[kOutcomeCount] = {
+    {-50.0, 600.0}, {-300.0, 300.0}, {-10.0, 200.0}, {0.0, 60.0}, {-90.0, 90.0}};
 
 struct MeasuredShot {
   int line = 0;

@@ -8,11 +8,13 @@
 // uncompressed file, which then fails the magic check.
 #include <zlib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include "core/input_error.h"
 #include "scenarios/replay/replay.h"
@@ -40,6 +42,26 @@ int sizeCount(Kind k) {
     case Kind::Text: case Kind::Mesh: return 0;
   }
   return 0;
+}
+
+// The sizes a kind's drawing requires to be > 0 (Simbody's decorations
+// assert it): radii, half-lengths, an axis length, a cone's height and base
+// and a non-zero direction. Points, line ends and arrow ends may be anything.
+bool sizesArePositive(const ReplayShape& s) {
+  const auto positive = [&](int from, int to) {
+    for (int i = from; i < to; ++i)
+      if (!(s.size[i] > 0.0f)) return false;
+    return true;
+  };
+  switch (s.kind) {
+    case Kind::Brick: case Kind::Ellipsoid: return positive(0, 3);
+    case Kind::Cylinder: case Kind::Torus: return positive(0, 2);
+    case Kind::Circle: case Kind::Sphere: case Kind::Frame: return positive(0, 1);
+    case Kind::Arrow: return s.size[6] >= 0.0f;
+    case Kind::Cone:
+      return positive(6, 8) && (s.size[3] != 0.0f || s.size[4] != 0.0f || s.size[5] != 0.0f);
+    default: return true;
+  }
 }
 
 struct GzCloser {
@@ -119,6 +141,20 @@ public:
     if (n > max) fail(std::string("implausible ") + what + " count " + std::to_string(n));
     return n;
   }
+  // `n` items into `v`, in chunks: the vector grows only as far as the
+  // file really holds data, so a corrupt count fails as "truncated" after
+  // reading what is there instead of allocating for the count first.
+  template <class T>
+  void items(std::vector<T>& v, std::uint32_t n) {
+    constexpr std::size_t kChunk = 1 << 16;
+    v.clear();
+    for (std::size_t done = 0; done < n;) {
+      const std::size_t k = std::min<std::size_t>(kChunk, n - done);
+      v.resize(done + k);
+      bytes(v.data() + done, sizeof(T) * k);
+      done += k;
+    }
+  }
   // Reading past the end makes zlib check the gzip trailer (CRC, length).
   void expectEnd() {
     char extra;
@@ -147,15 +183,17 @@ ReplayShape readShape(GzReader& r) {
   for (float& x : s.X_GS) x = r.finite();
   for (float& x : s.scale) x = r.finite();
   for (int i = 0; i < sizeCount(s.kind); ++i) s.size[i] = r.finite();
+  if (!sizesArePositive(s)) r.fail("a shape with a size that is not positive (a radius, length or height)");
   if (s.kind == Kind::Text) {
-    s.text.resize(r.count(kMaxItems, "text byte"));
-    r.bytes(s.text.data(), s.text.size());
+    std::vector<char> text;
+    r.items(text, r.count(kMaxItems, "text byte"));
+    s.text.assign(text.begin(), text.end());
   }
   if (s.kind == Kind::Mesh) {
-    s.mesh_vertices_m.resize(r.count(kMaxItems, "mesh vertex"));
-    for (float& x : s.mesh_vertices_m) x = r.finite();
-    s.mesh_faces.resize(r.count(kMaxItems, "mesh face index"));
-    r.bytes(s.mesh_faces.data(), sizeof(std::int32_t) * s.mesh_faces.size());
+    r.items(s.mesh_vertices_m, r.count(kMaxItems, "mesh vertex"));
+    for (const float x : s.mesh_vertices_m)
+      if (!std::isfinite(x)) r.fail("a non-finite number");
+    r.items(s.mesh_faces, r.count(kMaxItems, "mesh face index"));
     const int vertices = int(s.mesh_vertices_m.size() / 3);
     for (size_t i = 0; i < s.mesh_faces.size(); i += 1 + size_t(s.mesh_faces[i])) {
       const int n = s.mesh_faces[i];
@@ -196,7 +234,8 @@ void writeReplay(const std::string& path, const Replay& replay) {
 }
 
 Replay readReplay(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such replay file");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": no such replay file");
   GzReader r(path);
   if (!r.open()) throw InputError(path + ": cannot open the replay file");
   r.where = "header";
@@ -210,18 +249,19 @@ Replay readReplay(const std::string& path) {
   Replay replay;
   replay.event_time_s = r.get<double>();
   const std::uint32_t frames = r.count(kMaxFrames, "frame");
-  replay.frames.resize(frames);
+  // Frames and shapes are added as they are read (not sized by their
+  // counts first), for the reason GzReader::items gives.
   for (std::uint32_t i = 0; i < frames; ++i) {
-    ReplayFrame& f = replay.frames[i];
+    ReplayFrame& f = replay.frames.emplace_back();
     r.where = "frame " + std::to_string(i + 1) + " of " + std::to_string(frames);
     f.time_s = r.get<double>();
     if (!std::isfinite(f.time_s) || (i > 0 && f.time_s < replay.frames[i - 1].time_s))
       r.fail("time not finite or earlier than the previous frame's");
-    f.shapes.resize(r.count(kMaxShapes, "shape"));
-    for (size_t k = 0; k < f.shapes.size(); ++k) {
+    const std::uint32_t shapes = r.count(kMaxShapes, "shape");
+    for (std::uint32_t k = 0; k < shapes; ++k) {
       r.where = "frame " + std::to_string(i + 1) + " of " + std::to_string(frames) + ", shape " +
                 std::to_string(k + 1);
-      f.shapes[k] = readShape(r);
+      f.shapes.push_back(readShape(r));
     }
   }
   r.where = "end";

@@ -10,6 +10,7 @@
 #include "core/input_error.h"
 #include "core/units.h"
 #include "optim/optim.h"
+#include "scenarios/io/output_folder.h"
 #include "scenarios/io/results_io.h"
 #include "scenarios/io/shot_csv.h"
 
@@ -77,11 +78,12 @@ void runFlightScenario(const Scenario& s, const std::string& out_dir) {
   j["wind_mps"] = {w.x, w.y, w.z};
   j["wall_time_s"] = wall_s;
 
-  std::filesystem::create_directories(out_dir);
-  const std::string results_path = (std::filesystem::path(out_dir) / "results.json").string();
-  const std::string flight_path = (std::filesystem::path(out_dir) / "flight.csv").string();
-  writeFileAtomically(results_path, j.dump(2) + "\n");
+  OutputFolder folder(out_dir, "run");
+  const std::string flight_path = folder.path("flight.csv");
   writeFileAtomically(flight_path, trajectoryCsv(r.trajectory));
+  const std::string results_path = folder.path("results.json");  // last: the run is done
+  writeFileAtomically(results_path, jsonText(j, 2) + "\n");
+  folder.finish();
 
   printLaunchSummary(std::cout, s.launch);
   printFlightSummary(std::cout, r);

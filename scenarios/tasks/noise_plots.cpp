@@ -8,6 +8,7 @@
 #include "core/units.h"
 #include "scenarios/tasks/noise_task.h"
 #include "scenarios/io/plot.h"
+#include "scenarios/io/results_io.h"
 
 namespace golfdrive::scenarios {
 namespace {
@@ -81,7 +82,7 @@ void writeLandingPlot(const std::string& path, const NoiseStudy& study) {
 }  // namespace
 
 void writeNoisePlots(const std::string& dir, const Scenario& sc, const NoiseStudy& study) {
-  std::filesystem::create_directories(dir);
+  createOutputDirectory(dir);
   writeStrikePlot((std::filesystem::path(dir) / "strike_locations.png").string(), sc, study);
   writeLandingPlot((std::filesystem::path(dir) / "landing.png").string(), study);
 }

@@ -16,6 +16,7 @@
 #include "core/version.h"
 #include "optim/optim.h"
 #include "scenarios/tasks/simulate_task.h"
+#include "scenarios/io/output_folder.h"
 #include "scenarios/io/results_io.h"
 #include "scenarios/drive/schedule_space.h"
 
@@ -408,10 +409,11 @@ NoiseStudy runNoiseStudy(const Scenario& sc, const std::string& out_dir, const N
   study.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   study.summary = summaryJson(sc, noise, study);
 
-  fs::create_directories(out_dir);
-  writeFileAtomically((fs::path(out_dir) / "noise.csv").string(), noiseCsv(study.swings));
-  writeFileAtomically((fs::path(out_dir) / "summary.json").string(), study.summary.dump(2) + "\n");
-  if (setup.outputs.plots) writeNoisePlots((fs::path(out_dir) / "plots").string(), sc, study);
+  OutputFolder folder(out_dir, "noise");
+  folder.write("noise.csv", noiseCsv(study.swings));
+  if (setup.outputs.plots) writeNoisePlots(folder.path("plots"), sc, study);
+  folder.write("summary.json", jsonText(study.summary, 2) + "\n");  // last: the study is done
+  folder.finish();
   if (options.log) {
     printSummary(*options.log, study);
     *options.log << "Results  " << out_dir << "/ (noise.csv, summary.json"

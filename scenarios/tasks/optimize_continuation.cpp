@@ -55,7 +55,7 @@ OptimizeOutcome runContinuation(const SwingOptimizationSetup& setup, const Optim
   const auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   };
-  std::filesystem::create_directories(out_dir);
+  createOutputDirectory(out_dir);
   const int n_steps = int(o.continuation.size());
   SwingOptimizationSetup step_setup = setup;
   std::vector<OptimizeOutcome::Step> steps;

@@ -87,33 +87,17 @@ EvaluationDetail detailOf(const SwingEvaluation& e) {
           units::mpsToMph(e.struck ? e.delivery.clubhead_speed_mps : e.peak_clubhead_speed_mps)};
 }
 
-nlohmann::json stageJson(const optim::MinimizeResult& r) {
-  nlohmann::json history = nlohmann::json::array();
-  for (const auto& e : r.history) history.push_back({e.generation, e.index, e.f, e.x});
-  return {{"format", "golfdrive-optimize-stage-1"}, {"x_best", r.x_best}, {"f_best", r.f_best},
-          {"evaluations", r.evaluations}, {"cached_evaluations", r.cached_evaluations},
-          {"generations", r.generations}, {"stop_reason", r.stop_reason}, {"history", history}};
-}
-
-optim::MinimizeResult stageFromJson(const nlohmann::json& j) {
-  if (j.value("format", "") != "golfdrive-optimize-stage-1")
-    throw InputError("not a finished optimisation stage file");
-  optim::MinimizeResult r;
-  r.x_best = j["x_best"].get<std::vector<double>>();
-  r.f_best = j["f_best"];
-  r.evaluations = j["evaluations"];
-  r.cached_evaluations = j.value("cached_evaluations", 0);
-  r.generations = j["generations"];
-  r.stop_reason = j["stop_reason"];
-  for (const auto& e : j["history"])
-    r.history.push_back({e[0].get<int>(), e[1].get<int>(), e[3].get<std::vector<double>>(), e[2].get<double>()});
-  return r;
-}
-
+/// A finished stage's record (optim::resultToJson), read back on resume.
 bool loadStage(const std::string& path, optim::MinimizeResult& r) {
   std::ifstream in(path);
   if (!in) return false;
-  r = stageFromJson(nlohmann::json::parse(in));
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    r = optim::resultFromJson(text.str());
+  } catch (const std::runtime_error& e) {
+    throw InputError(path + ": cannot resume: " + e.what());
+  }
   return true;
 }
 
@@ -139,6 +123,62 @@ std::string historyCsv(const ScheduleSpace& space, const EvaluationDetailStore& 
     }
   }
   return out;
+}
+
+/// Everything a run's results depend on, by name: the caller's problem
+/// identity and each option (not the thread count).
+nlohmann::json runIdentity(const OptimizeOptions& o) {
+  nlohmann::json steps = nlohmann::json::array();
+  for (const auto& c : o.continuation)
+    steps.push_back({c.shoulder_total_torque_Nm, c.share, c.global_share, c.explore_share,
+                     c.restarts, c.initial_step, c.search_accuracy});
+  return {{"problem", o.problem_identity},
+          {"seed", o.seed},
+          {"max_evaluations", o.max_evaluations},
+          {"algorithm", o.algorithm},
+          {"population", o.population},
+          {"local_stage", o.local_stage},
+          {"global_share", o.global_share},
+          {"explore_share", o.explore_share},
+          {"explore_rounds", o.explore_rounds},
+          {"restarts", o.restarts},
+          {"initial_step", o.initial_step},
+          {"search_accuracy", o.search_accuracy},
+          {"local_time_halfwidth_s", o.local_time_halfwidth_s},
+          {"local_ratio_halfwidth", o.local_ratio_halfwidth},
+          {"local_initial_mesh", o.local_initial_mesh},
+          {"local_minimum_mesh", o.local_minimum_mesh},
+          {"continuation", steps}};
+}
+
+/// A fresh run records its identity in out_dir/run_identity.json; a resumed
+/// one must find the same, or it would continue a search of another problem
+/// (a changed tee, seed or budget) and answer for neither.
+void checkRunIdentity(const OptimizeOptions& o, const std::string& out_dir, bool resume) {
+  const std::string path = out_dir + "/run_identity.json";
+  const nlohmann::json now = runIdentity(o);
+  if (!resume) {
+    writeFileAtomically(path, jsonText(now, 1) + "\n");
+    return;
+  }
+  std::ifstream in(path);
+  if (!in)
+    throw InputError(path + ": cannot resume: the folder holds no record of the run it continues "
+                     "(run without --resume to start afresh)");
+  nlohmann::json then;
+  try {
+    then = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    throw InputError(path + ": cannot resume: the run's record is not valid JSON");
+  }
+  for (const auto& item : now.items()) {
+    const std::string key = item.key();
+    const std::string was = then.contains(key) ? then[key].dump() : "absent";
+    if (was != item.value().dump())
+      throw InputError(path + ": cannot resume: '" + key + "' differs (the run in this folder: " +
+                       echoText(was) + ", this command: " + echoText(item.value().dump()) +
+                       "); resume with the same scenario and options, or use another --out");
+  }
 }
 
 /// The algorithms' default populations as optim uses them: CMA-ES
@@ -183,7 +223,7 @@ optim::MinimizeResult globalRound(const optim::WorkerObjective& f, const std::ve
     g.mutation_scale = o.initial_step;
     r = optim::minimizeGenetic(f, x0, box, g, report);
   }
-  writeFileAtomically(done, stageJson(r).dump() + "\n");
+  writeFileAtomically(done, optim::resultToJson(r) + "\n");
   return r;
 }
 
@@ -194,7 +234,8 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
                                 const OptimizeProgressSink& progress) {
   if (!o.continuation.empty()) return runContinuation(setup, o, out_dir, resume, progress);
   const auto wall0 = Clock::now();
-  std::filesystem::create_directories(out_dir);
+  createOutputDirectory(out_dir);
+  checkRunIdentity(o, out_dir, resume);
   // The search's swings at the search accuracy; the answer is scored at
   // the scenario's (below).
   SwingOptimizationSetup search_setup = setup;
@@ -296,7 +337,7 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
       start.generations = 1;
       start.stop_reason = "start point";
       start.history.push_back({0, 0, x_best, start.f_best});
-      writeFileAtomically(done, stageJson(start).dump() + "\n");
+      writeFileAtomically(done, optim::resultToJson(start) + "\n");
     }
     rounds.emplace_back("start", start);
     evaluations_before += 1;
@@ -336,7 +377,7 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
       local = optim::minimizePatternSearch(
           f_bounded, x_best, space.localBox(x_best, o.local_time_halfwidth_s, o.local_ratio_halfwidth), ps,
           report);
-      writeFileAtomically(local_done, stageJson(local).dump() + "\n");
+      writeFileAtomically(local_done, optim::resultToJson(local) + "\n");
     }
     if (local.f_best <= f_best) {
       x_best = space.repair(local.x_best);
@@ -505,7 +546,7 @@ std::string optimizeResultsJson(const SwingOptimizationSetup& setup, const Optim
     }
     j["continuation"] = steps;
   }
-  return j.dump(2) + "\n";
+  return jsonText(j, 2) + "\n";
 }
 
 OptimizeProgressSink consoleProgress() {

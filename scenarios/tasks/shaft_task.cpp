@@ -171,7 +171,7 @@ std::string measuredSwingCsv(const shaft::MeasuredSwing& s) {
 }
 
 void writeMeasuredSwings(const std::string& dir, const std::vector<shaft::MeasuredSwing>& swings) {
-  std::filesystem::create_directories(dir);
+  createOutputDirectory(dir);
   std::string index = "file,impact_time_s\n";
   char name[64], row[128];
   for (size_t k = 0; k < swings.size(); ++k) {

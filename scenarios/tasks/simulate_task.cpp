@@ -11,11 +11,13 @@
 #include <filesystem>
 #include <iostream>
 
+#include "core/input_error.h"
 #include "core/units.h"
 #include "scenarios/drive/schedule_space.h"
 #include "scenarios/io/drive_plots.h"
 #include "scenarios/replay/capture.h"
 #include "scenarios/replay/golfer_decorations.h"
+#include "scenarios/io/output_folder.h"
 #include "scenarios/io/results_io.h"
 
 namespace golfdrive::scenarios {
@@ -192,22 +194,42 @@ DriveResult runDriveScenario(const Scenario& s, const std::string& out_dir) {
                                     const Vec3& p_GBall, const ballflight::FlightResult* flight) {
       recorder.addFrame(g.system(), st, sceneGeometry(d, rig, g, st, p_GBall, flight));
     };
-  DriveResult r = simulateDrive(d, rig, observers);
+  // The folder as a set (output_folder.h): the earlier run's files go
+  // first, results.json comes last, and INCOMPLETE stays until the end.
+  OutputFolder folder(out_dir, "run");
+  DriveResult r;
+  try {
+    r = simulateDrive(d, rig, observers);
+  } catch (DriveFailure& failure) {
+    // The swing up to the failure is kept, and results.json says what
+    // happened and when; the command then fails as for bad input (exit 2):
+    // the scenario asks for a swing the integrator cannot follow.
+    nlohmann::json j = driveResultsJson(s, rig, failure.partial);
+    j["status"] = "integrator_failure";
+    j["failure_time_s"] = failure.time_s;
+    j["failure"] = failure.what();
+    if (d.outputs.swing_csv) folder.write("swing.csv", swingCsv(failure.partial.swing));
+    folder.write("results.json", jsonText(j, 2) + "\n");
+    folder.finish();
+    throw InputError(s.source_name + ": " + failure.what() + "; the swing up to then is in " +
+                     out_dir + "/ (results.json has status integrator_failure)");
+  }
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
-  namespace fs = std::filesystem;
-  fs::create_directories(out_dir);
-  const auto path = [&](const char* name) { return (fs::path(out_dir) / name).string(); };
-  writeFileAtomically(path("results.json"), driveResultsJson(s, rig, r).dump(2) + "\n");
-  if (d.outputs.swing_csv) writeFileAtomically(path("swing.csv"), swingCsv(r.swing));
-  if (d.outputs.flight_csv && r.flown) writeFileAtomically(path("flight.csv"), trajectoryCsv(r.flight.trajectory));
+  if (d.outputs.swing_csv) folder.write("swing.csv", swingCsv(r.swing));
+  if (d.outputs.flight_csv && r.flown) folder.write("flight.csv", trajectoryCsv(r.flight.trajectory));
   if (d.outputs.replay) {
     if (r.impact_found) recorder.setEventTime(r.impact_time_s);
-    recorder.write(path(kReplayFileName));
+    recorder.write(folder.path(kReplayFileName));
   }
   if (d.outputs.plots)
-    writeDrivePlots(path("plots"), r.swing.columns, r.swing.rows, r.flight.trajectory,
-                    r.impact_found ? r.impact_time_s : std::nan(""));
+    folder.record(writeDrivePlots(folder.path("plots"), r.swing.columns, r.swing.rows, r.flight.trajectory,
+                                  r.impact_found ? r.impact_time_s : std::nan(""))
+                      .written);
+  nlohmann::json results = driveResultsJson(s, rig, r);
+  results["status"] = "completed";
+  folder.write("results.json", jsonText(results, 2) + "\n");
+  folder.finish();
   printDriveSummary(std::cout, r);
   if (!r.shaft_range.within_valid_range)
     std::cout << "Warning  the shaft left the modal element's valid range (tip slope up to "

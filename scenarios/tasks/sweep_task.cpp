@@ -86,7 +86,7 @@ void writeRecord(const std::string& path, const SweepScenario& sweep, const std:
                   {"variant", variant},
                   {"variant_sha256", sha256},
                   {"finished", finished}};
-  writeFileAtomically(path, j.dump(2) + "\n");
+  writeFileAtomically(path, jsonText(j, 2) + "\n");
 }
 
 // Without --resume a folder that holds a sweep's results is left alone: a
@@ -118,7 +118,7 @@ SweepRow runVariant(const SweepScenario& sweep, const SweepVariant& v, const Pre
     if (options.log) *options.log << "sweep: variant " << v.name << ": finished before, kept " << p.dir << "/\n";
     return row;
   }
-  fs::create_directories(p.dir);
+  createOutputDirectory(p.dir);
   writeFileAtomically((fs::path(p.dir) / "scenario.yaml").string(), p.text);
   writeRecord(record_path, sweep, v.name, p.sha256, false);
   if (options.log) *options.log << "sweep: variant " << v.name << " (" << p.scenario.task << ") -> " << p.dir << "/\n";
@@ -155,7 +155,7 @@ std::vector<SweepRow> runSweep(const SweepScenario& sweep, const std::string& ou
   for (std::size_t i = 0; i < sweep.variants.size(); ++i)
     rows.push_back(runVariant(sweep, sweep.variants[i], prepared[i], options));
 
-  fs::create_directories(out_dir);
+  createOutputDirectory(out_dir);
   writeFileAtomically((fs::path(out_dir) / "comparison.csv").string(), comparisonCsv(sweep, rows));
   const std::string table = comparisonMarkdown(sweep, rows);
   writeFileAtomically((fs::path(out_dir) / "comparison.md").string(), table);

@@ -19,6 +19,7 @@ void runFlight(const Scenario& s, const TaskRun& run) { runFlightScenario(s, run
 void runOptimize(const Scenario& s, const TaskRun& run) {
   OptimizeOptions options = s.optimize;
   if (run.threads > 0) options.threads = run.threads;
+  options.problem_identity = "scenario sha256 " + s.sha256;
   const OptimizeOutcome out = runOptimization(optimizationSetup(s), options, run.out_dir, run.resume, run.progress);
   if (run.log)
     *run.log << "golfdrive run: " << out.evaluations << " evaluations, best cost " << out.cost << "; wrote "
