@@ -16,6 +16,7 @@ packages=(
   libpng-dev            # PNG frames and plots
   libosmesa6-dev        # offscreen OpenGL for replay frames
   libssl-dev            # SHA-256 of scenario files (libcrypto)
+  python3               # the command-line fuzz campaign (tests/fuzz)
 )
 
 missing=()

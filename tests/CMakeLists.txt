@@ -7,7 +7,8 @@ include(GoogleTest)
 # optim) links only that module and what it depends on; a layer of
 # scenarios/ (drive, config, io, replay, diagnose) links that layer; the
 # tasks' folders (tasks for the registry, noise, optimize, reference,
-# sweep, shaft_task) link the tasks. A folder not in the table below is an
+# sweep, shaft_task, and hostile for hostile and unlucky input across the
+# layers) link the tasks. A folder not in the table below is an
 # error, so a new one says what it tests. Tests that take long live in test suites whose name starts with
 # "Slow" (ctest name "<folder>.Slow..."); the README's test command leaves
 # them out and `./test.sh --slow` runs them too.
@@ -25,7 +26,7 @@ set(test_links_config golfdrive_config)
 set(test_links_io golfdrive_io)
 set(test_links_replay golfdrive_replay)
 set(test_links_diagnose golfdrive_diagnose)
-foreach(task tasks noise optimize reference sweep shaft_task)
+foreach(task tasks noise optimize reference sweep shaft_task hostile)
   set(test_links_${task} golfdrive_tasks)
 endforeach()
 file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
@@ -52,3 +53,4 @@ foreach(dir ${test_dirs})
     PROPERTIES LABELS ${name}
     DISCOVERY_TIMEOUT 120)
 endforeach()
+add_subdirectory(fuzz)  # the command-line fuzz campaign (Python, no test program)

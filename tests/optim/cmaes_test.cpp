@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 
 #include "optim/optim.h"
@@ -125,4 +126,66 @@ TEST(Cmaes, KilledMidGenerationLosesNoEvaluation) {
   const auto resumed = minimizeCmaes(counting, std::vector<double>(n, 0.0), cube(n, -3, 3), o);
   EXPECT_EQ(resumed.f_best, reference.f_best);
   EXPECT_EQ(before_kill + resumed_calls, reference.evaluations);  // nothing evaluated twice
+}
+
+// Killed in its first generation, before any end-of-generation checkpoint:
+// the run's start is a checkpoint of its own, so the journal's evaluations
+// are reused (43 of 594 evaluations were repeated without it).
+TEST(Cmaes, KilledInTheFirstGenerationLosesNoEvaluation) {
+  const int n = 5;
+  CmaesOptions o;
+  o.max_evaluations = 200;
+  const auto reference = minimizeCmaes(rosenbrock, std::vector<double>(n, 0.0), cube(n, -3, 3), o);
+  o.checkpoint_path = scratch("killed_first.json");
+  int calls = 0;
+  auto failing = [&](const std::vector<double>& x, int w) {
+    if (++calls == 4) throw std::runtime_error("killed");
+    return rosenbrock(x, w);
+  };
+  EXPECT_THROW(minimizeCmaes(failing, std::vector<double>(n, 0.0), cube(n, -3, 3), o), std::runtime_error);
+  int resumed_calls = 0;
+  auto counting = [&](const std::vector<double>& x, int w) {
+    ++resumed_calls;
+    return rosenbrock(x, w);
+  };
+  o.resume = true;
+  const auto resumed = minimizeCmaes(counting, std::vector<double>(n, 0.0), cube(n, -3, 3), o);
+  EXPECT_EQ(resumed.f_best, reference.f_best);
+  EXPECT_EQ(3 + resumed_calls, reference.evaluations);
+}
+
+// A round whose budget is below one generation evaluates nothing; its best
+// value is still +infinity, which JSON cannot hold as a number. The
+// checkpoint must read back (it was written as null and failed to load).
+TEST(Cmaes, ACheckpointWithoutAnyEvaluationResumes) {
+  const int n = 5;
+  CmaesOptions o;
+  o.max_evaluations = 3;  // below λ = 8
+  o.checkpoint_path = scratch("empty.json");
+  const auto first = minimizeCmaes(rosenbrock, std::vector<double>(n, 0.0), cube(n, -3, 3), o);
+  EXPECT_EQ(first.evaluations, 0);
+  EXPECT_TRUE(std::isinf(first.f_best));
+  o.resume = true;
+  MinimizeResult resumed;
+  EXPECT_NO_THROW(resumed = minimizeCmaes(rosenbrock, std::vector<double>(n, 0.0), cube(n, -3, 3), o));
+  EXPECT_EQ(resumed.evaluations, 0);
+  EXPECT_TRUE(std::isinf(resumed.f_best));
+}
+
+// A finished stage's record keeps an infinite best value (no evaluation)
+// as such, and everything else exactly.
+TEST(StageRecord, RoundTripsNonFiniteValues) {
+  MinimizeResult r;
+  r.x_best = {0.25, -1.0 / 3.0};
+  r.f_best = std::numeric_limits<double>::infinity();
+  r.evaluations = 2;
+  r.stop_reason = "max_evaluations";
+  r.history = {{0, 0, {1.0, 2.0}, std::numeric_limits<double>::infinity()}, {0, 1, {0.1, 0.2}, 3.5}};
+  const MinimizeResult back = resultFromJson(resultToJson(r));
+  EXPECT_TRUE(std::isinf(back.f_best) && back.f_best > 0);
+  EXPECT_EQ(back.x_best, r.x_best);
+  EXPECT_TRUE(std::isinf(back.history[0].f));
+  EXPECT_EQ(back.history[1].f, 3.5);
+  EXPECT_EQ(back.stop_reason, r.stop_reason);
+  EXPECT_THROW(resultFromJson("{\"format\": \"other\"}"), std::runtime_error);
 }
