@@ -29,6 +29,17 @@ include(cmake/Version.cmake)
 
 add_compile_options(-Wall -Wextra)
 
+# ./test.sh --sanitize: AddressSanitizer (with its leak checker) and
+# UndefinedBehaviorSanitizer on every target, in a build folder of its own.
+# -O1 keeps the build and the tests' run time within reach on 2 cores;
+# UBSan stops at its first finding, so a test fails instead of printing.
+option(GOLFDRIVE_SANITIZE "Build with ASan + UBSan" OFF)
+if(GOLFDRIVE_SANITIZE)
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Modules, in dependency order. A module folder that holds only a README is
 # not built yet.
 foreach(module core ballflight impact shaft golfer optim scenarios)
