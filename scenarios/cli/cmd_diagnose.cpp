@@ -7,6 +7,7 @@
 #include <sstream>
 #include <iostream>
 
+#include "core/input_error.h"
 #include "optim/optim.h"
 #include "scenarios/cli/commands.h"
 #include "scenarios/diagnose/diagnose.h"
@@ -28,19 +29,22 @@ void addDiagnoseCommand(CLI::App& app, int& exit_code) {
       "find what the ball-flight (or impact) model gets wrong on measured shots, name the cause, fit the extension");
   cmd->add_option("csv", o->csv_in, "measured-shot CSV (conventions.md), or impact data (delivery columns in, launch columns out)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--json", o->json_out, "results JSON")->required();
-  cmd->add_option("--report", o->report_dir, "directory for the PNG plots and report.txt");
+  auto* report = cmd->add_option("--report", o->report_dir, "directory for the PNG plots and report.txt");
   cmd->add_option("--seed", o->task.seed, "seed of the cross-validation folds")->capture_default_str();
   cmd->add_option("--folds", o->task.folds, "cross-validation folds")->check(CLI::Range(2, 20))->capture_default_str();
   cmd->add_option("--alpha", o->task.family_alpha, "family-wise false-alarm level of the verdict")
       ->check(CLI::Range(1e-6, 0.5))
       ->capture_default_str();
   addThreadsOption(*cmd, o->task.threads);
-  cmd->callback([o, &exit_code] {
+  cmd->callback([o, report, &exit_code] {
+    if (o->json_out.empty()) throw InputError("--json: an empty file name (give --json OUT.json)");
+    if (report->count() > 0 && o->report_dir.empty())
+      throw InputError("--report: an empty directory name (give --report DIR, or leave the option out)");
     const auto table = scenarios::readCsvFile(o->csv_in);
     // A line on stderr at most every 2 s: a large export takes minutes
     // (about 5 ms of flights per shot and candidate).
     const auto start = std::chrono::steady_clock::now();
-    auto last = start - std::chrono::seconds(10);
+    auto last = start;  // a run under 2 s prints no progress
     o->task.progress = [start, last](int done, int total) mutable {
       const auto now = std::chrono::steady_clock::now();
       if (now - last < std::chrono::seconds(2) && done < total) return;

@@ -36,7 +36,14 @@ void runImpact(const ImpactOptions& o, bool loft_given) {
   d.dynamic_loft_rad = loft_given ? units::degToRad(o.loft_deg) : head.loft_rad;
   d.toe_m = units::mmToM(o.toe_mm);
   d.up_m = units::mmToM(o.up_mm);
-  const impact::ImpactResult r = impact::impactFromDelivery(d, head, ball, impact::impactModel(o.model));
+  impact::ImpactResult r;
+  try {
+    r = impact::impactFromDelivery(d, head, ball, impact::impactModel(o.model));
+  } catch (const InputError& e) {
+    // The impact module speaks of the delivery; here it came from options.
+    throw InputError(std::string("options --speed-mph, --attack-deg, --path-deg, --face-deg, --loft-deg, "
+                                 "--toe-mm, --up-mm: ") + e.what());
+  }
   if (o.json)
     std::cout << scenarios::jsonText(scenarios::impactJson(d, r, o.model)) << "\n";
   else

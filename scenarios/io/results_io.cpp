@@ -97,6 +97,7 @@ void createOutputDirectory(const std::string& dir) {
 }
 
 void writeFileAtomically(const std::string& path, const std::string& content) {
+  if (path.empty()) throw InputError("output file: an empty file name");
   const std::string partial = path + ".partial";
   {
     std::ofstream f(partial, std::ios::binary | std::ios::trunc);

@@ -133,6 +133,22 @@ TEST(HostileCli, OptionNumbersAreDecimal) {
   EXPECT_EQ(runGolfdrive("flight --ball-speed-mph 150 --launch-angle-deg 1.2e1 --wind=-1,0,0.5").exit_code, 0);
 }
 
+TEST(HostileCli, AnImpactOffTheFaceNamesTheOptions) {
+  const auto r = runGolfdrive("impact --speed-mph 100 --toe-mm 1e5");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.output, "--toe-mm") && has(r.output, "off the face")) << r.output;
+}
+
+TEST(HostileCli, AnEmptyOutputNameIsBadInput) {
+  const std::string dir = scratchDir("hostile_empty_out");
+  writeText(dir + "/shots.csv", "ball_speed_mph,launch_angle_deg,launch_direction_deg,backspin_rpm,sidespin_rpm\n150,12,0,2500,0\n");
+  for (const std::string& args : {std::string(" --json ''"), " --json " + dir + "/d.json --report ''"}) {
+    const auto r = runGolfdrive("diagnose " + dir + "/shots.csv" + args);
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.output;
+    EXPECT_TRUE(has(r.output, "an empty")) << r.output;
+  }
+}
+
 TEST(HostileCli, APathTheFilesystemRefusesIsBadInput) {
   std::string deep;
   for (int i = 0; i < 2100; ++i) deep += "a/";
