@@ -35,10 +35,19 @@ OutputFolder::OutputFolder(std::string dir, const std::string& command) : m_dir(
       fs::remove(fs::path(m_dir) / name, ec);
   in.close();
   writeFileAtomically(list.string(), "");
-  writeFileAtomically((fs::path(m_dir) / kIncompleteMark).string(),
+  markFolderIncomplete(m_dir, command);
+}
+
+void markFolderIncomplete(const std::string& dir, const std::string& command) {
+  writeFileAtomically((fs::path(dir) / OutputFolder::kIncompleteMark).string(),
                       "golfdrive " + command +
                           " is writing this folder, or was stopped before it finished: its files "
                           "are not a complete set until this file is gone.\n");
+}
+
+void markFolderComplete(const std::string& dir) {
+  std::error_code ec;
+  fs::remove(fs::path(dir) / OutputFolder::kIncompleteMark, ec);
 }
 
 std::string OutputFolder::path(const std::string& name) {
@@ -58,9 +67,6 @@ void OutputFolder::record(const std::vector<std::string>& full_paths) {
   for (const auto& p : full_paths) path(fs::relative(p, m_dir).string());
 }
 
-void OutputFolder::finish() {
-  std::error_code ec;
-  fs::remove(fs::path(m_dir) / kIncompleteMark, ec);
-}
+void OutputFolder::finish() { markFolderComplete(m_dir); }
 
 }  // namespace golfdrive::scenarios

@@ -13,6 +13,12 @@
 
 namespace golfdrive::scenarios {
 
+/// The INCOMPLETE mark alone, for a resumable command (optimize) whose
+/// folder keeps its checkpoints across runs: set when it starts, removed
+/// when its last file is written.
+void markFolderIncomplete(const std::string& dir, const std::string& command);
+void markFolderComplete(const std::string& dir);
+
 class OutputFolder {
 public:
   /// Creates `dir` (InputError if it cannot), removes the earlier runs'

@@ -12,7 +12,9 @@
 #include <string>
 
 #include "core/input_error.h"
+#include "core/text_file.h"
 #include "scenarios/tasks/optimize_task.h"
+#include "scenarios/io/output_folder.h"
 #include "scenarios/io/results_io.h"
 
 namespace golfdrive::scenarios {
@@ -56,6 +58,7 @@ OptimizeOutcome runContinuation(const SwingOptimizationSetup& setup, const Optim
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   };
   createOutputDirectory(out_dir);
+  markFolderIncomplete(out_dir, "optimize");
   const int n_steps = int(o.continuation.size());
   SwingOptimizationSetup step_setup = setup;
   std::vector<OptimizeOutcome::Step> steps;
@@ -108,9 +111,10 @@ OptimizeOutcome runContinuation(const SwingOptimizationSetup& setup, const Optim
 
   const std::string last_dir = out_dir + "/step_" + std::to_string(n_steps);
   writeFileAtomically(out_dir + "/history.csv", history);
-  writeFileAtomically(out_dir + "/results.json", optimizeResultsJson(step_setup, o, out));
-  std::filesystem::copy_file(last_dir + "/schedule.yaml", out_dir + "/schedule.yaml",
-                             std::filesystem::copy_options::overwrite_existing);
+  writeFileAtomically(out_dir + "/schedule.yaml", readInputFile(last_dir + "/schedule.yaml",
+                                                              last_dir + "/schedule.yaml: cannot read"));
+  writeFileAtomically(out_dir + "/results.json", optimizeResultsJson(step_setup, o, out));  // last
+  markFolderComplete(out_dir);
   return out;
 }
 

@@ -20,6 +20,7 @@
 #include "core/units.h"
 #include "core/version.h"
 #include "optim/optim.h"
+#include "scenarios/io/output_folder.h"
 #include "scenarios/io/results_io.h"
 
 namespace golfdrive::scenarios {
@@ -236,6 +237,7 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
   const auto wall0 = Clock::now();
   createOutputDirectory(out_dir);
   checkRunIdentity(o, out_dir, resume);
+  markFolderIncomplete(out_dir, "optimize");
   // The search's swings at the search accuracy; the answer is scored at
   // the scenario's (below).
   SwingOptimizationSetup search_setup = setup;
@@ -422,7 +424,6 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
   std::vector<std::pair<std::string, const optim::MinimizeResult*>> stages;
   for (const auto& [name, r] : rounds) stages.emplace_back(name, &r);
   writeFileAtomically(out_dir + "/history.csv", historyCsv(space, details, stages));
-  writeFileAtomically(out_dir + "/results.json", optimizeResultsJson(setup, o, out));
   char header[512];
   std::snprintf(header, sizeof header,
                 "Optimised activation schedule (golfdrive optimize, seed %llu, %d evaluations, "
@@ -432,6 +433,8 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
                 costLevelName(out.best.level), units::mpsToMph(out.best.delivery.clubhead_speed_mps),
                 out.best.carry_yd, out.best.offline_yd);
   writeFileAtomically(out_dir + "/schedule.yaml", scheduleYaml(out.schedule, header));
+  writeFileAtomically(out_dir + "/results.json", optimizeResultsJson(setup, o, out));  // last
+  markFolderComplete(out_dir);
   return out;
 }
 

@@ -17,6 +17,7 @@
 #include "core/version.h"
 #include "scenarios/config/sweep_variant.h"
 #include "scenarios/tasks/simulate_task.h"
+#include "scenarios/io/output_folder.h"
 #include "scenarios/io/results_io.h"
 
 namespace golfdrive::scenarios {
@@ -151,14 +152,16 @@ std::vector<SweepRow> runSweep(const SweepScenario& sweep, const std::string& ou
     prepared.push_back(std::move(p));
   }
   if (!options.resume) refuseExistingResults(sweep, out_dir);
+  createOutputDirectory(out_dir);
+  markFolderIncomplete(out_dir, "sweep");
   std::vector<SweepRow> rows;
   for (std::size_t i = 0; i < sweep.variants.size(); ++i)
     rows.push_back(runVariant(sweep, sweep.variants[i], prepared[i], options));
 
-  createOutputDirectory(out_dir);
   writeFileAtomically((fs::path(out_dir) / "comparison.csv").string(), comparisonCsv(sweep, rows));
   const std::string table = comparisonMarkdown(sweep, rows);
   writeFileAtomically((fs::path(out_dir) / "comparison.md").string(), table);
+  markFolderComplete(out_dir);
   if (options.log) *options.log << "\n" << table << "\nsweep: wrote " << out_dir << "/comparison.csv, comparison.md\n";
   return rows;
 }
