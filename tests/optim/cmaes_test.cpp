@@ -100,23 +100,22 @@ TEST(Cmaes, ResumesFromCheckpointExactly) {
   EXPECT_EQ(resumed.history.size(), reference.history.size());
 }
 
-// A run killed in the middle of a generation (here: the objective fails on
-// its 50th call) loses no finished evaluation: on resume only the missing
-// ones are computed, and the result equals an uninterrupted run.
-TEST(Cmaes, KilledMidGenerationLosesNoEvaluation) {
+// Runs CMA-ES with a checkpoint, kills it (the objective throws) at call
+// `kill_at`, resumes it, and checks that the result equals an uninterrupted
+// run and that no finished evaluation was computed twice.
+static void expectKilledRunLosesNoEvaluation(int kill_at, int max_evaluations, const std::string& name) {
   const int n = 5;
   CmaesOptions o;
-  o.max_evaluations = 800;
+  o.max_evaluations = max_evaluations;
   const auto reference = minimizeCmaes(rosenbrock, std::vector<double>(n, 0.0), cube(n, -3, 3), o);
 
-  o.checkpoint_path = scratch("killed.json");
+  o.checkpoint_path = scratch(name);
   int calls = 0;
   auto failing = [&](const std::vector<double>& x, int w) {
-    if (++calls == 50) throw std::runtime_error("killed");
+    if (++calls == kill_at) throw std::runtime_error("killed");
     return rosenbrock(x, w);
   };
   EXPECT_THROW(minimizeCmaes(failing, std::vector<double>(n, 0.0), cube(n, -3, 3), o), std::runtime_error);
-  const int before_kill = calls - 1;
   int resumed_calls = 0;
   auto counting = [&](const std::vector<double>& x, int w) {
     ++resumed_calls;
@@ -125,33 +124,17 @@ TEST(Cmaes, KilledMidGenerationLosesNoEvaluation) {
   o.resume = true;
   const auto resumed = minimizeCmaes(counting, std::vector<double>(n, 0.0), cube(n, -3, 3), o);
   EXPECT_EQ(resumed.f_best, reference.f_best);
-  EXPECT_EQ(before_kill + resumed_calls, reference.evaluations);  // nothing evaluated twice
+  EXPECT_EQ(kill_at - 1 + resumed_calls, reference.evaluations);  // nothing evaluated twice
 }
+
+// Killed in the middle of a later generation (call 50 of 800).
+TEST(Cmaes, KilledMidGenerationLosesNoEvaluation) { expectKilledRunLosesNoEvaluation(50, 800, "killed.json"); }
 
 // Killed in its first generation, before any end-of-generation checkpoint:
 // the run's start is a checkpoint of its own, so the journal's evaluations
 // are reused (43 of 594 evaluations were repeated without it).
 TEST(Cmaes, KilledInTheFirstGenerationLosesNoEvaluation) {
-  const int n = 5;
-  CmaesOptions o;
-  o.max_evaluations = 200;
-  const auto reference = minimizeCmaes(rosenbrock, std::vector<double>(n, 0.0), cube(n, -3, 3), o);
-  o.checkpoint_path = scratch("killed_first.json");
-  int calls = 0;
-  auto failing = [&](const std::vector<double>& x, int w) {
-    if (++calls == 4) throw std::runtime_error("killed");
-    return rosenbrock(x, w);
-  };
-  EXPECT_THROW(minimizeCmaes(failing, std::vector<double>(n, 0.0), cube(n, -3, 3), o), std::runtime_error);
-  int resumed_calls = 0;
-  auto counting = [&](const std::vector<double>& x, int w) {
-    ++resumed_calls;
-    return rosenbrock(x, w);
-  };
-  o.resume = true;
-  const auto resumed = minimizeCmaes(counting, std::vector<double>(n, 0.0), cube(n, -3, 3), o);
-  EXPECT_EQ(resumed.f_best, reference.f_best);
-  EXPECT_EQ(3 + resumed_calls, reference.evaluations);
+  expectKilledRunLosesNoEvaluation(4, 200, "killed_first.json");
 }
 
 // A round whose budget is below one generation evaluates nothing; its best
