@@ -24,13 +24,22 @@ set(fuzz_common
   --scenarios ${CMAKE_SOURCE_DIR}/scenarios
   --jobs 2)
 
+# Under ASan + UBSan (./test.sh --sanitize) a case runs about 4 times
+# slower: the time limits grow with it, so a time-out still means a hang.
+set(fuzz_timeout_scale 1)
+if(GOLFDRIVE_SANITIZE)
+  set(fuzz_timeout_scale 4)
+endif()
+math(EXPR quick_timeout "10 * ${fuzz_timeout_scale}")
+math(EXPR slow_timeout "20 * ${fuzz_timeout_scale}")
 add_test(NAME Fuzz.Quick
-  COMMAND ${fuzz_common} --seed 1 --count 300 --timeout 10
+  COMMAND ${fuzz_common} --seed 1 --count 300 --timeout ${quick_timeout}
           --work ${CMAKE_CURRENT_BINARY_DIR}/quick)
 add_test(NAME Fuzz.Slow
-  COMMAND ${fuzz_common} --seed 2 --count 10000 --timeout 20
+  COMMAND ${fuzz_common} --seed 2 --count 10000 --timeout ${slow_timeout}
           --work ${CMAKE_CURRENT_BINARY_DIR}/slow)
 
 # Each runs two golfdrive processes at once: ctest -j counts them as two.
-set_tests_properties(Fuzz.Quick PROPERTIES LABELS fuzz PROCESSORS 2 TIMEOUT 600)
+math(EXPR quick_ctest_timeout "600 * ${fuzz_timeout_scale}")
+set_tests_properties(Fuzz.Quick PROPERTIES LABELS fuzz PROCESSORS 2 TIMEOUT ${quick_ctest_timeout})
 set_tests_properties(Fuzz.Slow PROPERTIES LABELS fuzz PROCESSORS 2 TIMEOUT 21600)
