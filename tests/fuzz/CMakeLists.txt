@@ -29,6 +29,7 @@ set(fuzz_common
 set(fuzz_timeout_scale 1)
 if(GOLFDRIVE_SANITIZE)
   set(fuzz_timeout_scale 4)
+  list(APPEND fuzz_common --sanitized)  # no address-space limit: ASan's shadow needs it
 endif()
 math(EXPR quick_timeout "10 * ${fuzz_timeout_scale}")
 math(EXPR slow_timeout "20 * ${fuzz_timeout_scale}")

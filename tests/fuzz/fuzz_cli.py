@@ -1630,7 +1630,8 @@ def run_golfdrive(binary, args, cwd, timeout):
     try:
         # Set from here rather than in the child (preexec_fn is not safe with
         # threads); the child is still starting up when this lands.
-        resource.prlimit(p.pid, resource.RLIMIT_AS, (ADDRESS_SPACE_LIMIT, ADDRESS_SPACE_LIMIT))
+        if ADDRESS_SPACE_LIMIT:
+            resource.prlimit(p.pid, resource.RLIMIT_AS, (ADDRESS_SPACE_LIMIT, ADDRESS_SPACE_LIMIT))
         resource.prlimit(p.pid, resource.RLIMIT_FSIZE, (FILE_SIZE_LIMIT, FILE_SIZE_LIMIT))
         resource.prlimit(p.pid, resource.RLIMIT_CORE, (0, 0))
     except (ProcessLookupError, PermissionError, OSError):
@@ -1964,6 +1965,9 @@ def main():
     ap.add_argument("--count", type=int, default=300, help="number of cases, baselines included (default 300)")
     ap.add_argument("--jobs", type=int, default=2, help="golfdrive processes at once (default 2)")
     ap.add_argument("--timeout", type=float, default=20.0, help="seconds one golfdrive run may take (default 20)")
+    ap.add_argument("--sanitized", action="store_true",
+                    help="the binary is built with AddressSanitizer: no address-space limit "
+                         "(its shadow memory reserves terabytes of address space)")
     ap.add_argument("--only", metavar="KIND",
                     help="run only cases of this kind (baseline, yaml, csv, replay, option, path), "
                          "target (drive, diagnose, ...) or mutation (yaml.number, option.bad_value, ...)")
@@ -1973,6 +1977,9 @@ def main():
     ap.add_argument("--verbose", "-v", action="store_true", help="print every case's outcome")
     ap.add_argument("--list", action="store_true", help="print the cases and exit without running them")
     args = ap.parse_args()
+    if args.sanitized:
+        global ADDRESS_SPACE_LIMIT
+        ADDRESS_SPACE_LIMIT = None
 
     binary = os.path.abspath(args.binary)
     work = os.path.abspath(args.work)
