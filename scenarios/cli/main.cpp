@@ -21,6 +21,10 @@ namespace {
 void refuseNonDecimalNumbers(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
+    // An empty value ('') reads as 0 for a number and means nothing for a name.
+    if (arg.empty())
+      throw golfdrive::InputError((i > 1 ? std::string(argv[i - 1]) + ": " : std::string()) +
+                                  "an empty argument ('')");
     if (arg.rfind("--", 0) == 0) {
       const auto eq = arg.find('=');
       if (eq == std::string::npos) continue;

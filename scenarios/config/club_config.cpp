@@ -83,7 +83,9 @@ ClubConfig readClubConfig(const YamlMap& root, const std::string& base_dir) {
   if (root.has("head_file")) {
     std::filesystem::path file = root.text("head_file");
     if (file.is_relative()) file = std::filesystem::path(base_dir) / file;
-    if (!std::filesystem::exists(file)) root.fail("head_file", "no such file: " + file.string());
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec))
+      root.fail("head_file", "no such file: " + echoText(file.string()));
     d.head = loadClubheadFile(file.string());
   } else if (auto h = root.optionalMap("head")) {
     d.head = readClubhead(*h);

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "core/input_error.h"
 #include "core/units.h"
 #include "scenarios/config/club_config.h"
 #include "scenarios/config/golfer_config.h"
@@ -21,7 +22,10 @@ auto inlineOrFile(const YamlMap& root, const std::string& key, const std::string
                   Reader read) {
   if (root.isMap(key)) return read(root.map(key), base_dir);
   const std::string path = resolve(base_dir, root.text(key));
-  if (!std::filesystem::exists(path)) root.fail(key, "file '" + path + "' does not exist");
+  std::error_code ec;  // a name too long for the filesystem is "not a file" too
+  if (!std::filesystem::exists(path, ec)) root.fail(key, "file '" + echoText(path) + "' does not exist");
+  if (!std::filesystem::is_regular_file(path, ec))
+    root.fail(key, "'" + echoText(path) + "' is not a file (a directory, device or pipe cannot be read)");
   return read(YamlMap::loadFile(path), std::filesystem::path(path).parent_path().string());
 }
 

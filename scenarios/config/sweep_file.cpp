@@ -108,7 +108,8 @@ SweepScenario readSweepScenario(const YamlMap& root, const std::string& sha256, 
   fs::path base = root.text("base");
   if (base.is_relative() && !base_dir.empty()) base = fs::path(base_dir) / base;
   sweep.base_path = base.lexically_normal().string();
-  if (!fs::is_regular_file(sweep.base_path)) root.fail("base", "no such file: " + sweep.base_path);
+  std::error_code ec;
+  if (!fs::is_regular_file(sweep.base_path, ec)) root.fail("base", "no such file: " + echoText(sweep.base_path));
   if (!root.has("variants")) root.fail("variants", "required key is missing (a sequence of variants)");
   root.finish();
 

@@ -140,6 +140,9 @@ SweepRow runVariant(const SweepScenario& sweep, const SweepVariant& v, const Pre
 std::vector<SweepRow> runSweep(const SweepScenario& sweep, const std::string& out_dir,
                                const SweepRunOptions& options) {
   if (!options.run_variant) throw std::invalid_argument("runSweep: SweepRunOptions::run_variant is not set");
+  // The base as written is a scenario of its own: a bad value in it is an
+  // error even where every variant overrides it.
+  loadScenarioFile(sweep.base_path);
   // Every variant is built and checked first: a bad one stops the sweep
   // before any run starts.
   std::vector<PreparedVariant> prepared;

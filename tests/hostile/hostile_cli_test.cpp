@@ -46,7 +46,9 @@ TEST(HostileCli, ADeviceAsTheGolferFileIsRefusedAtOnce) {
   writeText(dir + "/s.yaml", s);
   const auto r = runGolfdrive("run " + dir + "/s.yaml --out " + dir + "/out");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_TRUE(has(r.output, "/dev/zero") && has(r.output, "not a regular file")) << r.output;
+  EXPECT_TRUE(has(r.output, "s.yaml:") && has(r.output, "key 'golfer'") && has(r.output, "/dev/zero") &&
+              has(r.output, "is not a file"))
+      << r.output;
 }
 
 TEST(HostileCli, AnOutputFolderThatCannotBeMadeIsBadInput) {
@@ -131,6 +133,23 @@ TEST(HostileCli, OptionNumbersAreDecimal) {
   EXPECT_EQ(nan.exit_code, 2);
   EXPECT_TRUE(has(nan.output, "'nan' is not a decimal number")) << nan.output;
   EXPECT_EQ(runGolfdrive("flight --ball-speed-mph 150 --launch-angle-deg 1.2e1 --wind=-1,0,0.5").exit_code, 0);
+}
+
+TEST(HostileCli, AnEmptyArgumentIsNotZero) {
+  const auto r = runGolfdrive("flight --ball-speed-mph 150 --launch-angle-deg ''");
+  EXPECT_EQ(r.exit_code, 2);  // flew at 0 deg
+  EXPECT_TRUE(has(r.output, "--launch-angle-deg") && has(r.output, "empty argument")) << r.output;
+}
+
+// A sweep's base is a scenario of its own: a bad value in it is an error
+// even where every variant sets that key (it was silently overridden).
+TEST(HostileCli, ASweepBaseIsCheckedAsWritten) {
+  const std::string dir = scratchDir("hostile_sweep_base");
+  writeText(dir + "/base.yaml", nominalWith("  length_in: 4", "  length_in: 0x4"));
+  writeText(dir + "/sweep.yaml", "task: sweep\nbase: base.yaml\nvariants:\n  - name: a\n    set: {tee.length_in: 3}\n");
+  const auto r = runGolfdrive("sweep " + dir + "/sweep.yaml --out " + dir + "/out");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(has(r.output, "base.yaml:") && has(r.output, "0x4")) << r.output;
 }
 
 TEST(HostileCli, AnImpactOffTheFaceNamesTheOptions) {
