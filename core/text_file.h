@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -27,8 +28,28 @@ inline constexpr std::uintmax_t kMaxInputFileBytes = 256ull << 20;
 /// exist or cannot be opened (the caller names the file and what it was
 /// meant to be), and an InputError naming `path` if it is not a regular file
 /// (a directory, a device, a pipe) or is larger than `max_bytes`.
+/// "-" means standard input (a CSV or scenario piped in), read to its end
+/// within the same bound.
+inline constexpr const char* kStandardStream = "-";
+
+/// What messages call an input: its path, or "standard input" for "-".
+inline std::string inputName(const std::string& path) {
+  return path == kStandardStream ? "standard input" : path;
+}
+
 inline std::string readInputFile(const std::string& path, const std::string& cannot_open_message,
                                  std::uintmax_t max_bytes = kMaxInputFileBytes) {
+  if (path == kStandardStream) {
+    std::string text;
+    char buf[1 << 16];
+    while (std::cin.read(buf, sizeof buf) || std::cin.gcount() > 0) {
+      text.append(buf, static_cast<std::size_t>(std::cin.gcount()));
+      if (text.size() > max_bytes)
+        throw InputError("standard input: more than the " + std::to_string(max_bytes >> 20) +
+                         " MiB an input may hold");
+    }
+    return text;
+  }
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);  // follows symlinks
   if (ec || !std::filesystem::exists(status)) throw InputError(cannot_open_message);

@@ -27,7 +27,7 @@ void addDiagnoseCommand(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
       "diagnose",
       "find what the ball-flight (or impact) model gets wrong on measured shots, name the cause, fit the extension");
-  cmd->add_option("csv", o->csv_in, "measured-shot CSV (conventions.md), or impact data (delivery columns in, launch columns out)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("csv", o->csv_in, "measured-shot CSV (conventions.md), or impact data (delivery columns in, launch columns out)")->required()->check(existingFileOrStandardInput());
   cmd->add_option("--json", o->json_out, "results JSON")->required();
   auto* report = cmd->add_option("--report", o->report_dir, "directory for the PNG plots and report.txt");
   cmd->add_option("--seed", o->task.seed, "seed of the cross-validation folds")->capture_default_str();
@@ -56,12 +56,14 @@ void addDiagnoseCommand(CLI::App& app, int& exit_code) {
     scenarios::writeFileAtomically(o->json_out, scenarios::jsonText(scenarios::diagnoseJson(report), 2) + "\n");
     std::ostringstream text;
     scenarios::printDiagnoseReport(text, report);
-    std::cout << text.str();
+    // With the JSON on standard output, the report goes to standard error.
+    std::ostream& log = o->json_out == "-" ? std::cerr : std::cout;
+    log << text.str();
     if (!o->report_dir.empty()) {
-      for (const auto& f : scenarios::writeDiagnosePlots(report, o->report_dir)) std::cout << "plot: " << f << "\n";
+      for (const auto& f : scenarios::writeDiagnosePlots(report, o->report_dir)) log << "plot: " << f << "\n";
       const std::string path = (std::filesystem::path(o->report_dir) / "report.txt").string();
       scenarios::writeFileAtomically(path, text.str());
-      std::cout << "report: " << path << "\n";
+      log << "report: " << path << "\n";
     }
     exit_code = 0;
   });

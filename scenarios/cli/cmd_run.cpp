@@ -15,7 +15,7 @@ void addRunCommand(CLI::App& app, int& exit_code) {
   auto scenario_path = std::make_shared<std::string>();
   auto out_dir = std::make_shared<std::string>("results/nominal");
   auto resume = std::make_shared<bool>(false);
-  cmd->add_option("scenario", *scenario_path, "scenario YAML file")->check(CLI::ExistingFile);
+  cmd->add_option("scenario", *scenario_path, "scenario YAML file")->check(existingFileOrStandardInput());
   cmd->add_option("--out", *out_dir, "output directory")->capture_default_str();
   cmd->add_flag("--resume", *resume, "tasks sweep and optimize: keep finished variants, continue unfinished optimisations from their checkpoints");
   cmd->callback([scenario_path, out_dir, resume, &exit_code] {

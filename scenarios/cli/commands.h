@@ -28,6 +28,9 @@ using AddBench = void (*)(CLI::App& bench, int& exit_code);
 bool registerBench(int order, AddBench add);
 std::vector<CommandEntry> registeredBenches();
 
+/// CLI::ExistingFile, or "-" for standard input (a CSV or scenario piped in).
+CLI::Validator existingFileOrStandardInput();
+
 /// Threads option shared by commands: 1..256.
 CLI::Option* addThreadsOption(CLI::App& cmd, int& threads);
 

@@ -37,4 +37,10 @@ CLI::Option* addThreadsOption(CLI::App& cmd, int& threads) {
       ->capture_default_str();
 }
 
+CLI::Validator existingFileOrStandardInput() {
+  return CLI::Validator(
+      [](std::string& path) { return path == "-" ? std::string() : CLI::ExistingFile(path); },
+      "FILE or - (standard input)");
+}
+
 }  // namespace golfdrive::cli

@@ -66,8 +66,9 @@ Scenario parseScenario(const std::string& text, const std::string& source_name,
 }
 
 Scenario loadScenarioFile(const std::string& path) {
-  return parse(readInputFile(path, path + ": cannot open scenario file"), path,
-               std::filesystem::path(path).parent_path().string());
+  // From standard input ("-"), files it names are relative to the working directory.
+  return parse(readInputFile(path, path + ": cannot open scenario file"), inputName(path),
+               path == kStandardStream ? std::string() : std::filesystem::path(path).parent_path().string());
 }
 
 SwingOptimizationSetup optimizationSetup(const Scenario& s) {

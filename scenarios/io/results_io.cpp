@@ -4,9 +4,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <stdexcept>
 
 #include "core/input_error.h"
+#include "core/text_file.h"
 #include "core/units.h"
 #include "core/version.h"
 
@@ -96,8 +98,39 @@ void createOutputDirectory(const std::string& dir) {
                      (ec ? ec.message() : std::string("a file of that name is in the way")) + ")");
 }
 
-void writeFileAtomically(const std::string& path, const std::string& content) {
-  if (path.empty()) throw InputError("output file: an empty file name");
+namespace {
+// A stream that is not a regular file: written as it is, no rename.
+void writeDirectly(const std::string& path, const std::string& content) {
+  if (path == kStandardStream) {
+    std::cout.write(content.data(), static_cast<std::streamsize>(content.size()));
+    std::cout.flush();
+    if (!std::cout) throw InputError("standard output: write failed");
+    return;
+  }
+  std::ofstream f(path, std::ios::binary);
+  f.write(content.data(), static_cast<std::streamsize>(content.size()));
+  f.flush();
+  if (!f) throw InputError(path + ": write failed");
+}
+}  // namespace
+
+void writeFileAtomically(const std::string& path_given, const std::string& content) {
+  if (path_given.empty()) throw InputError("output file: an empty file name");
+  std::error_code ec;
+  const auto status = std::filesystem::status(path_given, ec);
+  if (path_given == kStandardStream ||
+      (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
+       !std::filesystem::is_directory(status))) {
+    writeDirectly(path_given, content);
+    return;
+  }
+  // A link keeps pointing where it did: the file it names is replaced.
+  std::string path = path_given;
+  std::error_code link_ec;
+  if (std::filesystem::is_symlink(std::filesystem::symlink_status(path_given, link_ec)) && !link_ec) {
+    path = std::filesystem::weakly_canonical(path_given, link_ec).string();
+    if (link_ec) throw InputError(path_given + ": cannot follow the link (" + link_ec.message() + ")");
+  }
   const std::string partial = path + ".partial";
   {
     std::ofstream f(partial, std::ios::binary | std::ios::trunc);
@@ -110,7 +143,6 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
       throw InputError(path + ": write failed (disk full?)");
     }
   }
-  std::error_code ec;
   std::filesystem::rename(partial, path, ec);
   if (ec) {
     std::filesystem::remove(partial, ec);

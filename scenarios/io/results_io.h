@@ -49,7 +49,10 @@ void createOutputDirectory(const std::string& dir);
 
 /// Writes `<path>.partial`, then renames it to `path`: a reader never sees
 /// a half-written file under the final name. Removes the partial file and
-/// throws InputError if anything fails.
+/// throws InputError if anything fails. Where a rename cannot serve, the
+/// content is written directly: "-" is standard output, and an existing
+/// device or pipe (/dev/stdout, a FIFO) is written as it is. A symbolic
+/// link stays a link: its target is replaced atomically.
 void writeFileAtomically(const std::string& path, const std::string& content);
 
 void printLaunchSummary(std::ostream& out, const LaunchConditions& launch);

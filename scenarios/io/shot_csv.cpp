@@ -124,7 +124,7 @@ CsvTable parseCsv(std::string text, const std::string& source_name) {
 }
 
 CsvTable readCsvFile(const std::string& path) {
-  return parseCsv(readInputFile(path, path + ": cannot open file"), path);
+  return parseCsv(readInputFile(path, path + ": cannot open file"), inputName(path));
 }
 
 std::vector<MeasuredShot> readMeasuredShots(const CsvTable& t) {
