@@ -48,6 +48,8 @@ foreach(module core ballflight impact shaft golfer optim scenarios)
   endif()
 endforeach()
 
+include(cmake/Install.cmake)
+
 if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

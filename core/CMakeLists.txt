@@ -8,5 +8,5 @@ add_library(golfdrive_core STATIC
   ${GOLFDRIVE_VERSION_CPP})
 add_dependencies(golfdrive_core golfdrive_version_stamp)
 set_source_files_properties(${GOLFDRIVE_VERSION_CPP} PROPERTIES GENERATED TRUE)
-target_include_directories(golfdrive_core PUBLIC ${CMAKE_SOURCE_DIR})
+# Include directories: cmake/Install.cmake (the source root, or the installed include/golfdrive).
 target_link_libraries(golfdrive_core PRIVATE OpenSSL::Crypto)

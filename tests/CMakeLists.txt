@@ -54,3 +54,4 @@ foreach(dir ${test_dirs})
     DISCOVERY_TIMEOUT 120)
 endforeach()
 add_subdirectory(fuzz)  # the command-line fuzz campaign (Python, no test program)
+add_subdirectory(install)  # cmake --install and a find_package(golfdrive) consumer
