@@ -103,3 +103,32 @@ TEST(HostileCsv, AHugeCellIsEchoedShortened) {
 
 }  // namespace
 }  // namespace golfdrive
+
+#include "scenarios/diagnose/diagnose.h"
+
+namespace golfdrive {
+namespace {
+
+// A diagnosis of a large export runs for minutes: it reports each
+// cross-validated model as it finishes (the command prints a line every
+// 2 s from these calls), the last call of a round with done == total.
+TEST(HostileDiagnose, ReportsProgressModelByModel) {
+  std::string csv = "ball_speed_mph,launch_angle_deg,launch_direction_deg,backspin_rpm,sidespin_rpm,carry_yd\n";
+  for (int i = 0; i < 40; ++i)
+    csv += std::to_string(140 + i) + "," + std::to_string(10 + i % 5) + ",0," + std::to_string(2200 + 20 * i) +
+           ",0," + std::to_string(230 + 2 * i) + "\n";
+  scenarios::DiagnoseOptions options;
+  int calls = 0, last_done = 0, last_total = 0;
+  options.progress = [&](int done, int total) {
+    ++calls;
+    EXPECT_EQ(done, last_done % std::max(last_total, 1) + 1);  // counts up within each round
+    last_done = done;
+    last_total = total;
+  };
+  const auto report = scenarios::diagnose(scenarios::parseCsv(csv, "shots.csv"), options);
+  EXPECT_EQ(std::size_t(calls), report.candidates.size() + report.second_round.size());
+  EXPECT_EQ(last_done, last_total);
+}
+
+}  // namespace
+}  // namespace golfdrive
