@@ -18,13 +18,30 @@ namespace {
 // check. Refused before parsing, as in the YAML and CSV readers: an
 // argument (or an "--option=value" value, or one of a comma list) that
 // strtod reads whole as a number must be decimal.
-void refuseNonDecimalNumbers(int argc, char** argv) {
+// The names of the positional arguments of the subcommand in argv ("run
+// scenario"), for a message about one of them.
+std::string positionalNames(const CLI::App& app, int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const CLI::App* sub = nullptr;
+    for (const CLI::App* s : app.get_subcommands([](const CLI::App*) { return true; }))
+      if (s->get_name() == argv[i]) sub = s;
+    if (!sub) continue;
+    std::string names = sub->get_name();
+    for (const CLI::Option* o : sub->get_options())
+      if (o->get_positional()) names += " " + o->get_name();
+    return names;
+  }
+  return "golfdrive";
+}
+
+void refuseNonDecimalNumbers(const CLI::App& app, int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
     // An empty value ('') reads as 0 for a number and means nothing for a name.
     if (arg.empty())
-      throw golfdrive::InputError((i > 1 ? std::string(argv[i - 1]) + ": " : std::string()) +
-                                  "an empty argument ('')");
+      throw golfdrive::InputError(
+          (i > 1 && argv[i - 1][0] == '-' ? std::string(argv[i - 1]) : positionalNames(app, argc, argv)) +
+          ": an empty argument ('')");
     if (arg.rfind("--", 0) == 0) {
       const auto eq = arg.find('=');
       if (eq == std::string::npos) continue;
@@ -57,7 +74,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   for (const auto& command : golfdrive::cli::registeredCommands()) command.add(app, exit_code);
   try {
-    refuseNonDecimalNumbers(argc, argv);
+    refuseNonDecimalNumbers(app, argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
     return app.exit(e);

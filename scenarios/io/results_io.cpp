@@ -1,6 +1,11 @@
 #include "scenarios/io/results_io.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -107,10 +112,24 @@ void writeDirectly(const std::string& path, const std::string& content) {
     if (!std::cout) throw InputError("standard output: write failed");
     return;
   }
-  std::ofstream f(path, std::ios::binary);
-  f.write(content.data(), static_cast<std::streamsize>(content.size()));
-  f.flush();
-  if (!f) throw InputError(path + ": write failed");
+  // A pipe with no reader would block for ever: opened without waiting,
+  // it fails at once (ENXIO), and is refused by name.
+  const int fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK);
+  if (fd < 0)
+    throw InputError(path + ": cannot write (" + std::strerror(errno) +
+                     (errno == ENXIO ? "; no process is reading this pipe)" : ")"));
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);  // then write as usual
+  std::size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      ::close(fd);
+      throw InputError(path + ": write failed (" + std::strerror(errno) + ")");
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
 }
 }  // namespace
 

@@ -139,6 +139,9 @@ TEST(HostileCli, AnEmptyArgumentIsNotZero) {
   const auto r = runGolfdrive("flight --ball-speed-mph 150 --launch-angle-deg ''");
   EXPECT_EQ(r.exit_code, 2);  // flew at 0 deg
   EXPECT_TRUE(has(r.output, "--launch-angle-deg") && has(r.output, "empty argument")) << r.output;
+  const auto positional = runGolfdrive("run '' --out x");
+  EXPECT_EQ(positional.exit_code, 2);
+  EXPECT_TRUE(has(positional.output, "run scenario: an empty argument")) << positional.output;
 }
 
 // A sweep's base is a scenario of its own: a bad value in it is an error

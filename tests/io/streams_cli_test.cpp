@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sys/stat.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -79,6 +81,23 @@ TEST(Streams, RunReadsAScenarioFromStandardInput) {
   const auto j = nlohmann::json::parse(readText(dir + "/out/results.json"));
   EXPECT_GT(j["carry_yd"].get<double>(), 250.0);
   EXPECT_EQ(j["scenario"]["file"], "standard input");
+}
+
+}  // namespace
+}  // namespace golfdrive
+
+namespace golfdrive {
+namespace {
+
+// A pipe that nobody reads: writing it would block for ever. Refused at
+// once by name (a fuzz case timed out on it).
+TEST(Streams, APipeWithoutAReaderIsRefusedNotWaitedOn) {
+  const std::string dir = testing_util::scratchDir("streams_fifo");
+  testing_util::writeText(dir + "/in.csv", kShots);
+  ASSERT_EQ(mkfifo((dir + "/pipe").c_str(), 0600), 0);
+  const auto r = testing_util::runGolfdrive("flight --csv " + dir + "/in.csv --out " + dir + "/pipe");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no process is reading this pipe"), std::string::npos) << r.output;
 }
 
 }  // namespace
