@@ -14,7 +14,12 @@ namespace {
 void expectGoodAddress(const AddressPose& p, const AddressOptions& o, double lie_rad) {
   ASSERT_TRUE(p.converged) << p.status;
   EXPECT_LE(p.closure_error_m, 1e-9);
-  EXPECT_LT(p.solve_time_s, 1.0);
+#ifndef __SANITIZE_ADDRESS__
+  EXPECT_LT(p.solve_time_s, 1.0);  // Release build (bench drive measures it: 49 ms)
+#endif
+  // Under ASan (./test.sh --sanitize, -O1, shadow memory) a solve takes
+  // 2.7-4.0 s on a loaded 2-core machine: the time says nothing of the code
+  // there, so only the Release build checks it.
   // Face centre behind the ball at its centre height (1 mm), shaft not leaning
   // (0.5 deg), trail elbow at its 20 deg target (0.05 rad). The club is held
   // flatter than its lie, with the toe up: Table 3.3's posture (arms
