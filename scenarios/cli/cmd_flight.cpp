@@ -40,10 +40,7 @@ ballflight::FlightParams paramsFrom(const FlightOptions& o) {
       if (!(w >= -40.0 && w <= 40.0))
         throw InputError("--wind: each component must be in [-40, 40] m/s, got " + numberText(w));
     p.wind.velocity_mps_InG = {o.wind_mps[0], o.wind_mps[1], o.wind_mps[2]};
-    if (norm(p.wind.velocity_mps_InG) > ballflight::kMaxWindSpeed_mps)
-      throw InputError("--wind: wind speed " + numberText(norm(p.wind.velocity_mps_InG)) +
-                       " m/s is out of range: expected at most " +
-                       numberText(ballflight::kMaxWindSpeed_mps) + " m/s");
+    scenarios::requireWindSpeed(p.wind.velocity_mps_InG, "--wind");
   }
   return p;
 }

@@ -29,9 +29,7 @@ void readWeather(const YamlMap& m, ballflight::FlightParams& p) {
     p.air_density_kgm3 = ballflight::airDensity_kgm3(w);
   }
   p.wind.velocity_mps_InG = m.vector3("wind_mps", {-40.0, 40.0}, p.wind.velocity_mps_InG);
-  if (norm(p.wind.velocity_mps_InG) > ballflight::kMaxWindSpeed_mps)
-    m.fail("wind_mps", "wind speed " + numberText(norm(p.wind.velocity_mps_InG)) +
-                           " m/s is out of range: expected at most " + numberText(ballflight::kMaxWindSpeed_mps));
+  requireWindSpeed(p.wind.velocity_mps_InG, m.where("wind_mps"));
   const std::string profile = m.choice("wind_profile", {"constant", "log_law"}, "constant");
   p.wind.profile = profile == "log_law" ? ballflight::Wind::Profile::LogLaw
                                         : ballflight::Wind::Profile::Constant;
@@ -62,6 +60,13 @@ double checked(const char* column, double value, Range r) {
 }
 
 }  // namespace
+
+void requireWindSpeed(const Vec3& wind_mps_InG, const std::string& where) {
+  if (norm(wind_mps_InG) > ballflight::kMaxWindSpeed_mps)
+    throw InputError(where + ": wind speed " + numberText(norm(wind_mps_InG)) +
+                     " m/s is out of range: expected at most " + numberText(ballflight::kMaxWindSpeed_mps) +
+                     " m/s");
+}
 
 ballflight::FlightParams readFlightParams(const YamlMap& root) {
   ballflight::FlightParams p;

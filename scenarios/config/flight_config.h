@@ -27,6 +27,11 @@ inline constexpr Range kLaunchDirectionDeg{-90.0, 90.0};
 inline constexpr Range kSpinRpm{-15000.0, 15000.0};
 }  // namespace launch_range
 
+/// Throws InputError "<where>: wind speed X m/s is out of range" when
+/// |wind| exceeds ballflight::kMaxWindSpeed_mps: each component within its
+/// range is not enough, the flight takes the magnitude.
+void requireWindSpeed(const Vec3& wind_mps_InG, const std::string& where);
+
 /// Flight parameters from the optional `ball`, `weather` and `flight`
 /// sections of `root`; absent keys keep ballflight's defaults.
 ballflight::FlightParams readFlightParams(const YamlMap& root);

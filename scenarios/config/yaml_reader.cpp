@@ -43,12 +43,6 @@ struct YamlMap::Impl {
 
 namespace {
 
-std::string formatNumber(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 // An alias shares its anchor's node, so a walk of the tree visits it once
 // per reference: nine nested levels of nine aliases are 9^9 visits from a
 // 420-byte file. A parameter file has at most a few thousand nodes; a walk
@@ -92,7 +86,7 @@ void checkNodes(const YAML::Node& node, const std::string& source, long& visited
 }
 
 std::string rangeText(Range r) {
-  return "[" + formatNumber(r.min) + ", " + formatNumber(r.max) + "]";
+  return "[" + numberText(r.min) + ", " + numberText(r.max) + "]";
 }
 
 }  // namespace
@@ -177,7 +171,7 @@ double YamlMap::number(const std::string& key, Range range) const {
   const std::string expected = "a number in " + rangeText(range);
   const double v = scalarNumber(*this, n, key, expected);
   if (!(v >= range.min && v <= range.max))
-    fail(key, formatNumber(v) + " is out of range: expected " + expected);
+    fail(key, numberText(v) + " is out of range: expected " + expected);
   return v;
 }
 
@@ -237,7 +231,7 @@ std::vector<double> YamlMap::numbers(const std::string& key, Range range, size_t
   for (const auto& item : n) {
     const double v = scalarNumber(*this, item, key, expected);
     if (!(v >= range.min && v <= range.max))
-      fail(key, formatNumber(v) + " is out of range: expected " + expected);
+      fail(key, numberText(v) + " is out of range: expected " + expected);
     out.push_back(v);
   }
   return out;
