@@ -134,6 +134,7 @@ DriveResult simulateDrive(const DriveSetup& setup, const DriveAtAddress& rig,
     shaft.appendColumns(r.swing);
     r.feasibility = monitor.report();
     r.shaft_range = shaft.worstRange();
+    r.shaft_extremes = shaft.extremes();
     r.simulated_time_s = r.swing.stopped_at_s >= 0 ? r.swing.stopped_at_s : setup.swing.duration_s;
     r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   };

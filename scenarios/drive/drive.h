@@ -97,9 +97,19 @@ struct DriveResult {
   ballflight::FlightResult flight;
   ballflight::RunoutResult runout;    ///< on flight.ground, once flown and landed
   shaft::ShaftDeflection shaft_at_impact;  ///< thesis Sec. 4.1.5 (zero for a rigid club)
-  /// The largest tip deflection and slope of the swing, and whether the
-  /// modal element stayed within its valid range throughout.
+  /// The largest tip deflection, slope and fraction of the valid range of
+  /// the swing (every integrator step), and whether the modal element
+  /// stayed within its valid range throughout.
   shaft::ShaftRange shaft_range;
+  /// The extremes of the sampled deflection history.
+  struct ShaftExtremes {
+    double max_lag_m = 0.0, max_lag_time_s = 0.0;    ///< largest −lead (head behind the shaft line)
+    double max_lead_m = 0.0, max_lead_time_s = 0.0;  ///< largest +lead
+    double max_toe_down_m = 0.0, max_toe_down_time_s = 0.0;
+    double max_toe_up_m = 0.0, max_toe_up_time_s = 0.0;
+    double max_twist_rad = 0.0, max_twist_time_s = 0.0;  ///< largest |twist|
+    double left_range_at_s = -1.0;  ///< first step outside the valid range (< 0: never)
+  } shaft_extremes;
   double simulated_time_s = 0.0;     ///< where the swing ended
   double wall_s = 0.0;
 };

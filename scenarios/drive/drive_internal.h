@@ -59,16 +59,21 @@ public:
   /// Adds shaft_lead_mm, shaft_toe_down_mm, shaft_twist_deg and
   /// shaft_within_valid_range (1/0) to the rows.
   void appendColumns(golfer::SwingResult& swing) const;
-  /// The largest tip slope and deflection seen, and whether both stayed in range.
+  /// The largest tip slope, deflection and range fraction seen, and
+  /// whether both stayed in range.
   const shaft::ShaftRange& worstRange() const { return m_worst; }
+  /// The extremes of the samples, and the first step out of range.
+  DriveResult::ShaftExtremes extremes() const;
 
 private:
   const golfer::GolferSystem& m_golfer;
   shaft::ClubGeometry m_geometry;
   SimTK::Vec3 m_p_HTip;
   std::vector<shaft::ShaftDeflection> m_samples;
+  std::vector<double> m_sample_times_s;
   std::vector<bool> m_in_range;
   shaft::ShaftRange m_worst;
+  double m_left_range_at_s = -1.0;
 };
 
 }  // namespace golfdrive::scenarios

@@ -62,11 +62,14 @@ void ShaftSampler::observeStep(const SimTK::State& s) {
   const shaft::ShaftRange r = shaft::shaftRange(m_golfer.club(), s);
   m_worst.tip_deflection_m = std::max(m_worst.tip_deflection_m, r.tip_deflection_m);
   m_worst.bending_slope_rad = std::max(m_worst.bending_slope_rad, r.bending_slope_rad);
+  m_worst.fraction_of_range = std::max(m_worst.fraction_of_range, r.fraction_of_range);
+  if (!r.within_valid_range && m_left_range_at_s < 0.0) m_left_range_at_s = s.getTime();
   m_worst.within_valid_range = m_worst.within_valid_range && r.within_valid_range;
 }
 
 void ShaftSampler::sample(const SimTK::State& s) {
   m_samples.push_back(shaft::shaftDeflection(m_golfer.club(), m_geometry, m_p_HTip, s));
+  m_sample_times_s.push_back(s.getTime());
   const bool in_range = shaft::shaftRange(m_golfer.club(), s).within_valid_range;
   m_in_range.push_back(in_range);
   m_worst.within_valid_range = m_worst.within_valid_range && in_range;
@@ -79,6 +82,27 @@ void swingTableInGolfUnits(golfer::SwingResult& swing) {
   *it = "clubhead_speed_mph";
   const auto c = static_cast<std::size_t>(it - swing.columns.begin());
   for (auto& row : swing.rows) row[c] = units::mpsToMph(row[c]);
+}
+
+DriveResult::ShaftExtremes ShaftSampler::extremes() const {
+  DriveResult::ShaftExtremes e;
+  const auto keep = [](double value, double t, double& best, double& best_t) {
+    if (value > best) {
+      best = value;
+      best_t = t;
+    }
+  };
+  for (std::size_t i = 0; i < m_samples.size(); ++i) {
+    const shaft::ShaftDeflection& d = m_samples[i];
+    const double t = m_sample_times_s[i];
+    keep(-d.lead_m, t, e.max_lag_m, e.max_lag_time_s);
+    keep(d.lead_m, t, e.max_lead_m, e.max_lead_time_s);
+    keep(d.toe_down_m, t, e.max_toe_down_m, e.max_toe_down_time_s);
+    keep(-d.toe_down_m, t, e.max_toe_up_m, e.max_toe_up_time_s);
+    keep(std::fabs(d.twist_rad), t, e.max_twist_rad, e.max_twist_time_s);
+  }
+  e.left_range_at_s = m_left_range_at_s;
+  return e;
 }
 
 void ShaftSampler::appendColumns(golfer::SwingResult& swing) const {

@@ -27,14 +27,12 @@ bool insideWindowXZ(const Vec3& p, const Vec3& p_address, double forward, double
 // The least cost the violations seen so far guarantee the whole swing
 // (SwingCost::evaluate's `abandon_above`): the base of the worst level
 // they have reached, -inf while there is none.
-double costFloor(const golfer::FeasibilityReport& f, double shaft_range_fraction,
-                 const SwingOptimizationSetup& setup) {
+double costFloor(const golfer::FeasibilityReport& f, const SwingOptimizationSetup& setup) {
   if (setup.enforce_range_of_motion &&
       std::any_of(f.rom_excess.begin(), f.rom_excess.end(), [](double e) { return e > 0.0; }))
     return kRomBase;
   if (setup.enforce_segment_intersections && f.segment_intersections > 0) return kIntersectionBase;
   if (f.ground_contact) return kGroundBase;
-  if (setup.enforce_shaft_range && shaft_range_fraction > 1.0) return kShaftRangeBase;
   return -std::numeric_limits<double>::infinity();
 }
 
@@ -56,6 +54,11 @@ const char* costLevelName(CostLevel level) {
 double driveCost_yd(double carry_yd, double offline_yd) {
   const double o = offline_yd / 15.0;  // half a PGA Tour fairway (Sec. 3.5.1)
   return -carry_yd + o * o;
+}
+
+double shaftRangeCost_yd(double drive_cost_yd, double range_fraction) {
+  const double excess = std::max(range_fraction - 1.0, 0.0);
+  return std::min(drive_cost_yd + kShaftRangeStep_yd + kShaftRangeSlope_yd * excess, kFeasibleCap);
 }
 
 SwingOptimizationSetup nominalSetup(const shaft::ClubDescription& club) {
@@ -221,7 +224,7 @@ golfer::FeasibilityReport SwingCost::simulatePass(Worker& w, double raise_m, dou
         if (so_far.checks_ended_s < 0.0)
           r.max_shaft_range_fraction =
               std::max(r.max_shaft_range_fraction, shaft::shaftRange(g.club(), s).fraction_of_range);
-        if (may_abandon && costFloor(so_far, r.max_shaft_range_fraction, m_setup) > abandon_above) {
+        if (may_abandon && costFloor(so_far, m_setup) > abandon_above) {
           r.abandoned = true;
           return true;
         }
@@ -265,10 +268,9 @@ void SwingCost::score(const golfer::FeasibilityReport& f, SwingEvaluation& r) co
   } else if (uncovered_ground_m > 0.0) {
     r.level = CostLevel::GroundContact;
     r.cost = kGroundBase + 1e5 * std::min(uncovered_ground_m, 0.8);
-  } else if (m_setup.enforce_shaft_range && r.max_shaft_range_fraction > 1.0) {
+  } else if (r.struck && m_setup.enforce_shaft_range && r.max_shaft_range_fraction > 1.0) {
     r.level = CostLevel::ShaftOutOfRange;
-    // 125 per range of excess, capped below kGroundBase.
-    r.cost = kShaftRangeBase + 125.0 * std::min(r.max_shaft_range_fraction - 1.0, 7.9);
+    r.cost = shaftRangeCost_yd(driveCost_yd(r.carry_yd, r.offline_yd), r.max_shaft_range_fraction);
   } else if (r.struck) {
     r.level = CostLevel::Feasible;
     r.cost = std::min(driveCost_yd(r.carry_yd, r.offline_yd), kFeasibleCap);

@@ -71,7 +71,8 @@ struct SwingOptimizationSetup {
   /// branch (the pairs are still reported).
   bool enforce_segment_intersections = true;
   /// A flexible shaft must stay inside the modal element's valid range
-  /// until the window is passed (CostLevel::ShaftOutOfRange); false
+  /// until the window is passed: a strike beyond it is ranked below every
+  /// in-range strike, by its excess (CostLevel::ShaftOutOfRange); false
   /// reports the excess only.
   bool enforce_shaft_range = true;
   /// true: the range-of-motion, intersection and ground checks also cover the
@@ -109,17 +110,19 @@ enum class CostLevel : int {
   SegmentIntersection = 3,
   RangeOfMotion = 4,
   SimulationFailed = 5,
-  /// A flexible shaft outside the modal element's valid range before the
-  /// window is passed: not a swing the model can be trusted with, so worse
-  /// than a missed window, in the gap below ground contact
-  /// (kShaftRangeBase; the enum value keeps the older levels' numbers).
+  /// A strike with a flexible shaft outside the modal element's valid
+  /// range before the window was passed: not a swing the model can be
+  /// trusted with, so worse than an in-range strike, but ranked above a
+  /// missed window so that a search which strikes keeps striking while it
+  /// takes the excess out (shaftRangeCost_yd; a search that ranked it above
+  /// a miss escaped into slow swings that miss, docs/shaft.md). The enum
+  /// value keeps the older levels' numbers.
   ShaftOutOfRange = 6,
 };
 const char* costLevelName(CostLevel level);
 
 inline constexpr double kFeasibleCap = 900.0;
 inline constexpr double kWindowBase = 1e3;
-inline constexpr double kShaftRangeBase = 9.01e3;  ///< window misses stay at or below 9e3
 inline constexpr double kGroundBase = 1e4;
 inline constexpr double kIntersectionBase = 1e5;
 inline constexpr double kRomBase = 1e6;
@@ -136,6 +139,13 @@ inline constexpr double kRepairWeight = 1e3;
 
 /// Eq. 3.16 in yards.
 double driveCost_yd(double carry_yd, double offline_yd);
+/// A strike beyond the shaft's valid range: a fixed step plus a slope per
+/// range of excess over Eq. 3.16's cost (ShaftOutOfRange).
+inline constexpr double kShaftRangeStep_yd = 10.0;
+inline constexpr double kShaftRangeSlope_yd = 500.0;  ///< 5 yd per 1 % of the range
+/// The cost of a strike whose shaft used `range_fraction` (> 1) of the
+/// element's valid range, capped at kFeasibleCap like a strike's.
+double shaftRangeCost_yd(double drive_cost_yd, double range_fraction);
 
 struct SwingEvaluation {
   double cost = kFailureCost;

@@ -69,6 +69,23 @@ std::string strikeName(const DriveResult& r) {
   return "missed";
 }
 
+// The shaft's valid range and the extremes of its deflection history
+// (thesis Sec. 4.1.5 quantities; all zero for a rigid club).
+json shaftJson(const DriveResult& r) {
+  const DriveResult::ShaftExtremes& e = r.shaft_extremes;
+  const auto at = [](double value_mm, double t) { return json{{"mm", value_mm}, {"time_s", t}}; };
+  return {{"within_valid_range", r.shaft_range.within_valid_range},
+          {"fraction_of_valid_range", r.shaft_range.fraction_of_range},
+          {"left_valid_range_at_s", nullable(e.left_range_at_s >= 0.0, e.left_range_at_s)},
+          {"max_tip_deflection_mm", units::mToMm(r.shaft_range.tip_deflection_m)},
+          {"max_bending_slope_deg", units::radToDeg(r.shaft_range.bending_slope_rad)},
+          {"max_lag", at(units::mToMm(e.max_lag_m), e.max_lag_time_s)},
+          {"max_lead", at(units::mToMm(e.max_lead_m), e.max_lead_time_s)},
+          {"max_toe_down", at(units::mToMm(e.max_toe_down_m), e.max_toe_down_time_s)},
+          {"max_toe_up", at(units::mToMm(e.max_toe_up_m), e.max_toe_up_time_s)},
+          {"max_twist", {{"deg", units::radToDeg(e.max_twist_rad)}, {"time_s", e.max_twist_time_s}}}};
+}
+
 json feasibilityJson(const golfer::FeasibilityReport& f) {
   json rom = json::object();
   for (int c = 0; c < golfer::kNumCoords; ++c) {
@@ -227,9 +244,7 @@ json driveResultsJson(const Scenario& s, const DriveAtAddress& rig, const DriveR
                  {"shaft_toe_down_mm", units::mToMm(r.shaft_at_impact.toe_down_m)},
                  {"shaft_twist_deg", units::radToDeg(r.shaft_at_impact.twist_rad)}};
   j["feasibility"] = feasibilityJson(r.feasibility);
-  j["shaft"] = {{"within_valid_range", r.shaft_range.within_valid_range},
-                {"max_tip_deflection_mm", units::mToMm(r.shaft_range.tip_deflection_m)},
-                {"max_bending_slope_deg", units::radToDeg(r.shaft_range.bending_slope_rad)}};
+  j["shaft"] = shaftJson(r);
   j["ball_centre_m"] = {rig.p_GBallCentre_m.x, rig.p_GBallCentre_m.y, rig.p_GBallCentre_m.z};
   j["tee_length_in"] = units::mToIn(d.tee.length_m);
   j["club"] = {{"name", d.club_name}, {"model", d.club_model},
@@ -330,10 +345,12 @@ DriveResult runDriveScenario(const Scenario& s, const std::string& out_dir) {
   folder.finish();
   printDriveSummary(std::cout, r);
   if (!r.shaft_range.within_valid_range)
-    std::cout << "Warning  the shaft left the modal element's valid range (tip slope up to "
+    std::cout << "Warning  the shaft left the modal element's valid range at "
+              << r.shaft_extremes.left_range_at_s << " s (tip slope up to "
               << units::radToDeg(r.shaft_range.bending_slope_rad) << " deg, deflection up to "
-              << units::mToMm(r.shaft_range.tip_deflection_m)
-              << " mm): its deflections are outside the linear shapes' accuracy\n";
+              << units::mToMm(r.shaft_range.tip_deflection_m) << " mm, "
+              << r.shaft_range.fraction_of_range
+              << " of the range): its deflections are outside the linear shapes' accuracy\n";
   std::cout << "Run      " << r.swing.steps << " swing steps, loop error "
             << r.swing.max_loop_error_m << " m, " << r.wall_s << " s wall\nResults  " << out_dir
             << "/ (results.json" << (d.outputs.swing_csv ? ", swing.csv" : "")

@@ -7,6 +7,7 @@
 
 #include <Simbody.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/units.h"
@@ -215,6 +216,39 @@ TEST(WindowPoints, TeeTheBallWhereTheCostImposedItsCentreFaceImpact) {
   EXPECT_LT(std::abs(hit.impact.toe_m), 1e-3);
   EXPECT_LT(std::abs(hit.impact.up_m), 1e-3);
   EXPECT_NEAR(hit.impact_time_s, w.time_s, 1e-3);
+}
+
+// The nominal schedule (found on a rigid club) swung with the flexible A1
+// leaves the element's valid range in the takeaway (docs/shaft.md): the
+// drive says when, by how much, and its extremes are those of the swing
+// table's own deflection columns at the reported times.
+TEST(ShaftHistory, ExtremesAndTheRangeExitComeFromTheSwingsDeflections) {
+  Scenario s = embeddedDefaultScenario();
+  s.drive.club_model = "flexible";
+  const DriveAtAddress r = prepareDrive(s.drive);
+  const DriveResult d = simulateDrive(s.drive, r);
+  EXPECT_FALSE(d.shaft_range.within_valid_range);
+  EXPECT_GT(d.shaft_range.fraction_of_range, 1.0);
+  const DriveResult::ShaftExtremes& e = d.shaft_extremes;
+  EXPECT_GT(e.left_range_at_s, 0.0);
+  EXPECT_LT(e.left_range_at_s, d.impact_time_s);
+  const auto column = [&](const char* name) {
+    const auto it = std::find(d.swing.columns.begin(), d.swing.columns.end(), name);
+    EXPECT_NE(it, d.swing.columns.end()) << name;
+    return static_cast<std::size_t>(it - d.swing.columns.begin());
+  };
+  const std::size_t t = column("time_s"), lead = column("shaft_lead_mm"), toe = column("shaft_toe_down_mm");
+  double max_lag_mm = 0.0, lag_time_s = 0.0, max_toe_down_mm = 0.0;
+  for (const auto& row : d.swing.rows) {
+    if (-row[lead] > max_lag_mm) {
+      max_lag_mm = -row[lead];
+      lag_time_s = row[t];
+    }
+    max_toe_down_mm = std::max(max_toe_down_mm, row[toe]);
+  }
+  EXPECT_NEAR(units::mToMm(e.max_lag_m), max_lag_mm, 1e-9);
+  EXPECT_NEAR(e.max_lag_time_s, lag_time_s, 1e-12);
+  EXPECT_NEAR(units::mToMm(e.max_toe_down_m), max_toe_down_mm, 1e-9);
 }
 
 }  // namespace

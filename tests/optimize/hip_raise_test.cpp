@@ -54,8 +54,9 @@ TEST(HipRaise, ARaiseOfTheDepthIsTakenAndTheBallStaysOnItsTee) {
   EXPECT_LT(r.hip_raise_m, 0.05 * setup.golfer.body.height_m);
   EXPECT_NEAR(r.hip_raise_m, r.max_ground_penetration_m, kHipRaiseTolerance_m);
   EXPECT_NE(r.level, CostLevel::GroundContact) << costLevelName(r.level);
-  if (r.struck)
+  if (r.struck) {
     EXPECT_NEAR(r.p_GBallCentre_m.y, setup.address.tee_height_m + setup.flight.ball.radius_m(), 1e-12);
+  }
 }
 
 // With an allowance smaller than the depth, the raise is the allowance and

@@ -45,17 +45,27 @@ TEST(SwingCost, LevelsLeaveNoOverlap) {
   // below the next level's base, so any feasible swing beats any
   // infeasible one and a less severe failure beats a more severe one.
   EXPECT_LT(kFeasibleCap, kWindowBase);
-  EXPECT_LT(kWindowBase + 1e3 * 8.0, kShaftRangeBase);
-  EXPECT_LT(kShaftRangeBase + 125.0 * 7.9, kGroundBase);
+  EXPECT_LT(kWindowBase + 1e3 * 8.0, kGroundBase);
   EXPECT_LT(kGroundBase + 1e5 * 0.8, kIntersectionBase);
   EXPECT_LT(kIntersectionBase + 1e4 * 50 + 1e4 * 10.0, kRomBase);
   EXPECT_LT(kRomBase + 1e4 * golfer::kNumCoords + 1e4 * 50.0, kFailureCost);
 }
 
+// A strike beyond the shaft's range ranks below every in-range strike of
+// the same drive cost, by at least the step, grows with the excess, and
+// stays above a missed window (capped like a strike).
+TEST(SwingCost, ShaftOutOfRangeRanksBetweenStrikesAndMisses) {
+  EXPECT_DOUBLE_EQ(shaftRangeCost_yd(-280.0, 1.0), -280.0 + kShaftRangeStep_yd);
+  EXPECT_DOUBLE_EQ(shaftRangeCost_yd(-280.0, 1.1), -280.0 + kShaftRangeStep_yd + 0.1 * kShaftRangeSlope_yd);
+  EXPECT_LT(shaftRangeCost_yd(-280.0, 1.1), shaftRangeCost_yd(-280.0, 1.2));
+  EXPECT_DOUBLE_EQ(shaftRangeCost_yd(-280.0, 50.0), kFeasibleCap);
+  EXPECT_LT(kFeasibleCap, kWindowBase);
+}
+
 // The optimised nominal schedule swung with the flexible A1: a strike the
 // rigid club makes feasibly, but the shaft passes the element's valid
 // range in the takeaway (173 mm against 148, docs/shaft.md), so the cost
-// ranks it with the invalid swings, graded by how far out it went; with
+// ranks it below the in-range strikes, graded by how far out it went; with
 // the check off the same swing only reports it. (The flexible club also
 // moves a joint past its range, a worse level: that check is off here.)
 // A rigid club never uses any of the range.
@@ -68,12 +78,16 @@ TEST(SwingCost, ShaftOutOfRangeIsItsOwnLevel) {
   const SwingEvaluation out = flexible.evaluate(x, 0);
   ASSERT_EQ(out.level, CostLevel::ShaftOutOfRange) << out.failure;
   EXPECT_GT(out.max_shaft_range_fraction, 1.0);
-  EXPECT_NEAR(out.cost, kShaftRangeBase + 125.0 * (out.max_shaft_range_fraction - 1.0), 1e-9);
+  ASSERT_TRUE(out.struck);
+  EXPECT_NEAR(out.cost,
+              shaftRangeCost_yd(driveCost_yd(out.carry_yd, out.offline_yd), out.max_shaft_range_fraction),
+              1e-9);
   setup.enforce_shaft_range = false;
   SwingCost reporting(setup, 1);
   const SwingEvaluation reported = reporting.evaluate(x, 0);
-  EXPECT_NE(reported.level, CostLevel::ShaftOutOfRange) << reported.failure;
-  EXPECT_LT(reported.cost, kShaftRangeBase);
+  EXPECT_EQ(reported.level, CostLevel::Feasible) << reported.failure;
+  EXPECT_NEAR(reported.cost, out.cost - kShaftRangeStep_yd -
+                                 kShaftRangeSlope_yd * (out.max_shaft_range_fraction - 1.0), 1e-9);
   EXPECT_EQ(reported.max_shaft_range_fraction, out.max_shaft_range_fraction);
   EXPECT_EQ(sharedCost().evaluate(optimisedNominal(sharedCost()), 0).max_shaft_range_fraction, 0.0);
 }
