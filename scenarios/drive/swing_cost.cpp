@@ -224,6 +224,10 @@ golfer::FeasibilityReport SwingCost::simulatePass(Worker& w, double raise_m, dou
         if (so_far.checks_ended_s < 0.0)
           r.max_shaft_range_fraction =
               std::max(r.max_shaft_range_fraction, shaft::shaftRange(g.club(), s).fraction_of_range);
+        if (m_setup.enforce_shaft_range && r.max_shaft_range_fraction > kShaftWildFraction) {
+          r.shaft_wild = true;
+          return true;
+        }
         if (may_abandon && costFloor(so_far, m_setup) > abandon_above) {
           r.abandoned = true;
           return true;
@@ -258,7 +262,13 @@ void SwingCost::score(const golfer::FeasibilityReport& f, SwingEvaluation& r) co
   const double uncovered_ground_m =
       f.ground_contact ? f.max_ground_penetration_m - f.ground_allowance_m
                        : f.max_ground_penetration_m - r.hip_raise_m - kHipRaiseTolerance_m;
-  if (m_setup.enforce_range_of_motion && f.joints_beyond_rom > 0) {
+  if (r.shaft_wild) {
+    // Stopped where the shaft passed kShaftWildFraction of its range: what
+    // follows in the swing is not known, so no other level is claimed.
+    r.level = CostLevel::ShaftOutOfRange;
+    r.struck = false;
+    r.cost = kShaftWildCost;
+  } else if (m_setup.enforce_range_of_motion && f.joints_beyond_rom > 0) {
     r.level = CostLevel::RangeOfMotion;
     r.cost = kRomBase + 1e4 * f.joints_beyond_rom + 1e4 * std::min(r.rom_excess_sum, 50.0);
   } else if (m_setup.enforce_segment_intersections && f.segment_intersections > 0) {
@@ -305,7 +315,7 @@ SwingEvaluation SwingCost::evaluate(const std::vector<double>& x_in, int worker,
     // exactly as deep below its own ground less the raise; only where the
     // checks end (the face past the window) moves, so the deepest point may
     // change a little: a further pass takes it up.
-    for (int pass = 0; pass < kMaxHipRaisePasses && !r.abandoned && !f.ground_contact &&
+    for (int pass = 0; pass < kMaxHipRaisePasses && !r.abandoned && !r.shaft_wild && !f.ground_contact &&
                        f.max_ground_penetration_m > r.hip_raise_m + kHipRaiseTolerance_m;
          ++pass) {
       const double raise_m = f.max_ground_penetration_m;

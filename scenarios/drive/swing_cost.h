@@ -143,6 +143,13 @@ double driveCost_yd(double carry_yd, double offline_yd);
 /// range of excess over Eq. 3.16's cost (ShaftOutOfRange).
 inline constexpr double kShaftRangeStep_yd = 10.0;
 inline constexpr double kShaftRangeSlope_yd = 500.0;  ///< 5 yd per 1 % of the range
+/// Beyond this many valid ranges the element's kinematics mean nothing
+/// (shaft-notes: every modal variant failed past ~0.15 L, and a shaft far
+/// beyond it forces steps of microseconds): the swing is stopped there and
+/// ranked as the worst window miss (kShaftWildCost), below any swing whose
+/// shaft stayed near its range.
+inline constexpr double kShaftWildFraction = 2.0;
+inline constexpr double kShaftWildCost = 9e3;
 /// The cost of a strike whose shaft used `range_fraction` (> 1) of the
 /// element's valid range, capped at kFeasibleCap like a strike's.
 double shaftRangeCost_yd(double drive_cost_yd, double range_fraction);
@@ -184,6 +191,8 @@ struct SwingEvaluation {
   /// `abandon_above`: the figures are those of the swing so far, the cost
   /// a lower bound of the whole swing's.
   bool abandoned = false;
+  /// Stopped where a flexible shaft passed kShaftWildFraction of its range.
+  bool shaft_wild = false;
 };
 
 /// The cost over one worker pool: the club model and the address pose are

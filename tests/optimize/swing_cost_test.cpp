@@ -69,6 +69,25 @@ TEST(SwingCost, ShaftOutOfRangeRanksBetweenStrikesAndMisses) {
 // the check off the same swing only reports it. (The flexible club also
 // moves a joint past its range, a worse level: that check is off here.)
 // A rigid club never uses any of the range.
+// A shaft a twentieth as stiff bends past twice its range early in the
+// swing: the swing stops there, ranked as the worst window miss.
+TEST(SwingCost, AWildShaftStopsTheSwingAtTheWorstMiss) {
+  SwingOptimizationSetup setup = nominalScenarioSetup();
+  setup.club_model = "flexible";
+  shaft::Cubic& ei = setup.club.shaft_profile.bending_stiffness_Nm2;
+  ei = {0.05 * ei.c0, 0.05 * ei.c1, 0.05 * ei.c2, 0.05 * ei.c3};
+  SwingCost soft(setup, 1);
+  const SwingEvaluation out = soft.evaluate(optimisedNominal(soft), 0);
+  ASSERT_TRUE(out.shaft_wild) << out.failure;
+  EXPECT_EQ(out.level, CostLevel::ShaftOutOfRange);
+  EXPECT_DOUBLE_EQ(out.cost, kShaftWildCost);
+  EXPECT_FALSE(out.struck);
+  EXPECT_GT(out.max_shaft_range_fraction, kShaftWildFraction);
+  EXPECT_LT(out.simulated_time_s, 0.9 * setup.swing.duration_s);
+  EXPECT_GE(kShaftWildCost, kWindowBase + 1e3 * 8.0);  // no miss ranks below it
+  EXPECT_LT(kShaftWildCost, kGroundBase);
+}
+
 TEST(SwingCost, ShaftOutOfRangeIsItsOwnLevel) {
   SwingOptimizationSetup setup = nominalScenarioSetup();
   setup.club_model = "flexible";
