@@ -37,12 +37,22 @@ void checkProblem(const LeastSquaresProblem& p) {
 Eigen::MatrixXd jacobian(const LeastSquaresProblem& p, const std::vector<double>& x,
                          const std::vector<double>& r, int& evaluations) {
   Eigen::MatrixXd J(static_cast<Eigen::Index>(r.size()), static_cast<Eigen::Index>(x.size()));
+  std::vector<std::vector<double>> points(x.size(), x);
+  std::vector<double> steps(x.size());
   for (std::size_t j = 0; j < x.size(); ++j) {
     double h = (!p.step.empty() && p.step[j] > 0.0) ? p.step[j] : 1e-6 * std::max(1.0, std::fabs(x[j]));
     if (x[j] + h > p.upper[j]) h = -h;
-    std::vector<double> xh = x;
-    xh[j] += h;
-    const std::vector<double> rh = p.residuals(xh);
+    points[j][j] += h;
+    steps[j] = h;
+  }
+  std::vector<std::vector<double>> batch;
+  if (p.batch_residuals) {
+    batch = p.batch_residuals(points);
+    if (batch.size() != points.size()) throw std::invalid_argument("levenbergMarquardt: batch size changed");
+  }
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    const double h = steps[j];
+    const std::vector<double> rh = p.batch_residuals ? std::move(batch[j]) : p.residuals(points[j]);
     ++evaluations;
     if (rh.size() != r.size()) throw std::invalid_argument("levenbergMarquardt: residual count changed");
     for (std::size_t i = 0; i < r.size(); ++i)

@@ -137,6 +137,11 @@ struct LeastSquaresProblem {
   /// Forward-difference step of each parameter (absolute); <= 0 picks
   /// 1e-6·max(1, |x|).
   std::vector<double> step;
+  /// Optional: the residuals of several points at once (the Jacobian's
+  /// forward-difference points, one per parameter), so a caller can
+  /// evaluate them in parallel (parallelForWorkers). Must equal calling
+  /// `residuals` on each point; empty: `residuals` one point at a time.
+  std::function<std::vector<std::vector<double>>(const std::vector<std::vector<double>>& points)> batch_residuals;
 };
 
 struct LeastSquaresSettings {

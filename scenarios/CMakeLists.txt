@@ -18,7 +18,7 @@
 # Each layer is a static library that links only the layers below it, so an
 # include that points up fails to link. New sources in a layer's folder are
 # picked up without editing its CMakeLists.txt.
-foreach(layer drive config io replay diagnose tasks cli)
+foreach(layer drive config io replay diagnose swing_diagnose tasks cli)
   add_subdirectory(${layer})
 endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
