@@ -294,7 +294,7 @@ SwingDiagnoseReport diagnoseSwing(const SwingKinematics& measured, const DriveSe
   // The catalog, each candidate on the baseline's timings.
   std::vector<const SwingCandidate*> catalog;
   for (const auto& cand : swingCandidateCatalog())
-    if (o.candidates.empty() || std::find(o.candidates.begin(), o.candidates.end(), cand.name) != o.candidates.end())
+    if (o.fit_catalog && o.candidates.empty() || std::find(o.candidates.begin(), o.candidates.end(), cand.name) != o.candidates.end())
       catalog.push_back(&cand);
   std::vector<ModelSpace> spaces;
   for (std::size_t k = 0; k < catalog.size(); ++k) {
@@ -319,7 +319,7 @@ SwingDiagnoseReport diagnoseSwing(const SwingKinematics& measured, const DriveSe
     };
     spaces.push_back(std::move(s));
   }
-  r.candidates = crossValidate(c, spaces, o, eval);
+  if (!spaces.empty()) r.candidates = crossValidate(c, spaces, o, eval);
 
   // Verdict: the ball-flight diagnose's (docs/diagnose.md): one-sided
   // paired z of the held-out block losses against the baseline's,

@@ -77,7 +77,9 @@ ModelSwing ModelEvaluator::evaluate(const golfer::GolferParams& golfer, const go
     out.swing = normaliseSwing(k, events);
     out.ok = true;
     out.struck = r.flown && r.impact_found && r.strike_on_face;
-    out.clubhead_speed_mph = units::mpsToMph(r.delivery.clubhead_speed_mps);
+    // At the crossing of the address face plane (the measured swing's
+    // impact event alike), struck or not.
+    out.clubhead_speed_mph = units::mpsToMph(r.swing.crossing.speed_mps);
     out.carry_yd = r.flown ? units::mToYd(r.flight.carry_m) : 0.0;
   } catch (const DriveFailure& e) {
     out.failure = e.what();

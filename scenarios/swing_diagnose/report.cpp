@@ -73,7 +73,7 @@ void printStructure(std::ostream& out, const ResidualStructure& st) {
         << std::to_string(st.worst_rms_sd).substr(0, 5) << " SD units); over all: "
         << std::to_string(st.total_rms_sd).substr(0, 5) << " SD units\n";
   for (const auto& c : st.channels)
-    if (c.name == st.worst_channel && !c.reading.empty()) out << "  " << c.reading << "\n";
+    if (!c.reading.empty()) out << "  " << c.reading << "\n";
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // channel and phase.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "core/units.h"
@@ -16,13 +17,16 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 double displayFactor(bool is_length) { return is_length ? 1e3 : 1.0 / units::kRadPerDegree; }
 
 ResidualSummary summarise(const std::string& phase, const std::vector<double>& r, const std::vector<double>& z,
-                          const std::vector<double>& percent, double from, double to, bool is_length) {
+                          const std::vector<double>& measured, const std::vector<double>& percent, double from,
+                          double to, bool is_length) {
   ResidualSummary s;
   s.phase = phase;
   double sum = 0, sum2 = 0, sumz2 = 0;
   for (std::size_t i = 0; i < r.size(); ++i) {
     if (percent[i] < from || percent[i] > to || !std::isfinite(r[i])) continue;
     const double v = r[i] * displayFactor(is_length);
+    s.measured_mean_abs += std::fabs(measured[i]) * displayFactor(is_length);
+    s.model_mean_abs += std::fabs(measured[i] - r[i]) * displayFactor(is_length);
     sum += v;
     sum2 += v * v;
     sumz2 += z[i] * z[i];
@@ -30,6 +34,8 @@ ResidualSummary summarise(const std::string& phase, const std::vector<double>& r
     ++s.count;
   }
   if (s.count > 0) {
+    s.measured_mean_abs /= s.count;
+    s.model_mean_abs /= s.count;
     s.bias = sum / s.count;
     s.rms = std::sqrt(sum2 / s.count);
     s.rms_sd = std::sqrt(sumz2 / s.count);
@@ -37,15 +43,21 @@ ResidualSummary summarise(const std::string& phase, const std::vector<double>& r
   return s;
 }
 
-// What the sign of measured − model says, in the joint's own words.
-std::string reading(const std::string& channel, bool is_length, const ResidualSummary& worst) {
-  if (worst.count == 0) return "";
-  const bool more = worst.bias > 0;
-  if (is_length)
-    return std::string("the model's pelvis is ") + (more ? "behind" : "ahead of") + " the measured one (toward the target)";
-  return "measured " + channel + " is " + (more ? "more positive" : "more negative") +
-         " than the model's (mean " + std::to_string(worst.bias).substr(0, 6) + " deg): the model rotates " +
-         (more ? "less toward +" : "less toward -") + " (joints.cpp's sign)";
+// What the residual says in the joint's own words (golfer/joints.cpp's
+// positive direction), at its worst phase.
+std::string reading(const std::string& channel, bool is_length, const ResidualSummary& w) {
+  std::string positive = "toward the target";
+  for (const auto& j : golfer::jointTable())
+    if (channel == j.name) positive = j.positive;
+  char b[400];
+  std::snprintf(b, sizeof b,
+                "%s, %s: measured - model %+.1f %s on average (+ = %s); mean |%s| measured %.1f, model %.1f: the "
+                "model %s",
+                channel.c_str(), w.phase.c_str(), w.bias, is_length ? "mm" : "deg", positive.c_str(),
+                is_length ? "shift" : "angle", w.measured_mean_abs, w.model_mean_abs,
+                w.model_mean_abs < w.measured_mean_abs ? (is_length ? "moves too little" : "under-rotates")
+                                                       : (is_length ? "moves too far" : "over-rotates"));
+  return b;
 }
 
 }  // namespace
@@ -105,9 +117,9 @@ ResidualStructure residualStructure(const Comparison& c, const NormalisedSwing& 
     ChannelResiduals cr;
     cr.name = c.channels[ch];
     cr.unit = m.is_length ? "mm" : "deg";
-    cr.swing = summarise("swing", r, z, c.measured->percent, 0.0, 100.0, m.is_length);
+    cr.swing = summarise("swing", r, z, m.value, c.measured->percent, 0.0, 100.0, m.is_length);
     const ResidualSummary* worst = nullptr;
-    for (const SwingPhase& p : swingPhases()) cr.phases.push_back(summarise(p.name, r, z, c.measured->percent, p.from_percent, p.to_percent, m.is_length));
+    for (const SwingPhase& p : swingPhases()) cr.phases.push_back(summarise(p.name, r, z, m.value, c.measured->percent, p.from_percent, p.to_percent, m.is_length));
     for (const auto& p : cr.phases)
       if (!worst || p.rms_sd > worst->rms_sd) worst = &p;
     if (worst) {

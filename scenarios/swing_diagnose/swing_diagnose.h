@@ -107,6 +107,7 @@ struct SwingDiagnoseOptions {
   /// training set's minimum.
   int fold_iterations = 2;
   std::vector<std::string> candidates;   ///< catalog names; empty: the whole catalog
+  bool fit_catalog = true;      ///< false: the comparison alone (what is wrong), cause none
   std::optional<std::array<double, 3>> events;   ///< address, top, impact (s) of the measured swing
   /// Progress of each stage ("timings", "candidates", "folds"): done of total.
   std::function<void(const std::string& stage, int done, int total)> progress;
@@ -120,6 +121,9 @@ struct ResidualSummary {
   std::string phase;       ///< a swingPhases() name or "swing"
   double rms = 0.0, bias = 0.0, max_abs = 0.0;   ///< display unit
   double rms_sd = 0.0;     ///< SD units
+  /// Mean |value| of the measured and the model swing (display unit): the
+  /// model under-rotates where its mean magnitude is the smaller.
+  double measured_mean_abs = 0.0, model_mean_abs = 0.0;
   int count = 0;
 };
 struct ChannelResiduals {

@@ -15,7 +15,8 @@ struct ModelSwing {
   std::string failure;         ///< why not
   NormalisedSwing swing;
   bool struck = false;
-  double clubhead_speed_mph = 0.0, carry_yd = 0.0;
+  double clubhead_speed_mph = 0.0;   ///< face centre crossing its address X plane
+  double carry_yd = 0.0;             ///< when struck
 };
 
 /// Runs model drives: one rig (address pose solved once, a club per
