@@ -1,5 +1,6 @@
 // diagnose-swing's JSON (keys in docs/swing_diagnose.md, those of the
 // ball-flight diagnose where they apply) and its readable report.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -72,8 +73,17 @@ void printStructure(std::ostream& out, const ResidualStructure& st) {
     out << "  worst: " << st.worst_channel << " in the " << st.worst_phase << " ("
         << std::to_string(st.worst_rms_sd).substr(0, 5) << " SD units); over all: "
         << std::to_string(st.total_rms_sd).substr(0, 5) << " SD units\n";
+  // In words: the channels furthest off at their worst phase, at most five.
+  std::vector<const ChannelResiduals*> ranked;
   for (const auto& c : st.channels)
-    if (!c.reading.empty()) out << "  " << c.reading << "\n";
+    if (!c.reading.empty()) ranked.push_back(&c);
+  const auto worst = [](const ChannelResiduals* c) {
+    double w = 0;
+    for (const auto& p : c->phases) w = std::max(w, p.rms_sd);
+    return w;
+  };
+  std::stable_sort(ranked.begin(), ranked.end(), [&](auto* a, auto* b) { return worst(a) > worst(b); });
+  for (std::size_t i = 0; i < ranked.size() && i < 5; ++i) out << "  " << ranked[i]->reading << "\n";
 }
 
 }  // namespace
