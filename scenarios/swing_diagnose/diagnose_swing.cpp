@@ -348,6 +348,7 @@ SwingDiagnoseReport diagnoseSwing(const SwingKinematics& measured, const DriveSe
   }
   r.unexplained = unexplained(c, r.extended, r.critical_z);
   r.fully_explained = r.unexplained.empty();
+  r.simulations = eval.simulations();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

@@ -129,6 +129,7 @@ nlohmann::json swingDiagnoseJson(const SwingDiagnoseReport& r) {
   j["unexplained"] = r.unexplained;
   j["fully_explained"] = r.fully_explained;
   j["seconds"] = r.seconds;
+  j["simulations"] = r.simulations;
   return j;
 }
 
@@ -186,7 +187,7 @@ void printSwingDiagnoseReport(std::ostream& out, const SwingDiagnoseReport& r) {
         << " mph)";
   out << "\n";
   for (const auto& u : r.unexplained) out << "  unexplained: " << u << "\n";
-  std::snprintf(b, sizeof b, "\n%.1f s\n", r.seconds);
+  std::snprintf(b, sizeof b, "\n%.1f s, %d model drives\n", r.seconds, r.simulations);
   out << b;
 }
 

@@ -180,6 +180,7 @@ struct SwingDiagnoseReport {
   bool fully_explained = true;
   std::vector<std::string> unexplained;
   double seconds = 0.0;
+  int simulations = 0;                  ///< model drives run (the cache's misses)
   const SwingModelScore& baseline() const { return has_best_timings ? best_timings : as_optimised; }
 };
 
