@@ -117,3 +117,31 @@ double correlation(const std::vector<double>& x, const std::vector<double>& y) {
 }
 
 }  // namespace golfdrive::optim
+
+namespace golfdrive::optim {
+
+CatalogVerdict catalogVerdict(const std::vector<double>& baseline_loss,
+                              const std::vector<std::vector<double>>& candidate_loss, double family_alpha) {
+  CatalogVerdict v;
+  const std::size_t k = candidate_loss.size();
+  v.critical_z = bonferroniCriticalZ(family_alpha, std::max<int>(1, static_cast<int>(k)));
+  std::vector<double> mean(k, 0.0);
+  for (std::size_t c = 0; c < k; ++c) {
+    for (double l : candidate_loss[c]) mean[c] += l;
+    mean[c] /= static_cast<double>(std::max<std::size_t>(1, candidate_loss[c].size()));
+    v.z.push_back(pairedZ(baseline_loss, candidate_loss[c]));
+    v.significant.push_back(v.z.back() > v.critical_z);
+    if (v.significant.back() && (v.cause < 0 || mean[c] < mean[static_cast<std::size_t>(v.cause)])) v.cause = int(c);
+  }
+  if (v.cause < 0) return v;
+  for (std::size_t c = 0; c < k; ++c)
+    if (int(c) != v.cause && (v.runner_up < 0 || mean[c] < mean[static_cast<std::size_t>(v.runner_up)])) v.runner_up = int(c);
+  if (v.runner_up >= 0) {
+    v.z_vs_runner_up = pairedZ(candidate_loss[static_cast<std::size_t>(v.runner_up)],
+                               candidate_loss[static_cast<std::size_t>(v.cause)]);
+    v.distinct_from_runner_up = v.z_vs_runner_up > v.critical_z;
+  }
+  return v;
+}
+
+}  // namespace golfdrive::optim

@@ -185,6 +185,24 @@ double normalQuantile(double p);
 /// level `alpha` (Bonferroni): Φ⁻¹(1 − alpha/comparisons).
 double bonferroniCriticalZ(double alpha, int comparisons);
 
+/// The verdict of a catalog of candidate models scored against a baseline
+/// on the same held-out items (per-item losses, lower is better): each
+/// candidate's one-sided paired z against the baseline, significant above
+/// bonferroniCriticalZ(alpha, K); the cause is the significant candidate
+/// with the lowest mean loss (−1: none), compared with the runner-up (the
+/// lowest mean loss among the others) by the same test.
+struct CatalogVerdict {
+  double critical_z = 0.0;
+  std::vector<double> z;
+  std::vector<bool> significant;
+  int cause = -1;
+  int runner_up = -1;
+  double z_vs_runner_up = 0.0;
+  bool distinct_from_runner_up = false;
+};
+CatalogVerdict catalogVerdict(const std::vector<double>& baseline_loss,
+                              const std::vector<std::vector<double>>& candidate_loss, double family_alpha);
+
 /// Gaussian-likelihood information criteria of a least-squares fit with
 /// n residuals, k free parameters and residual sum of squares rss:
 /// AIC = n ln(rss/n) + 2k, BIC = n ln(rss/n) + k ln n.

@@ -326,25 +326,21 @@ SwingDiagnoseReport diagnoseSwing(const SwingKinematics& measured, const DriveSe
   // Bonferroni over the catalog; the cause is the significant candidate
   // with the lowest held-out loss, compared with the runner-up.
   const SwingModelScore& base = r.baseline();
-  r.critical_z = optim::bonferroniCriticalZ(o.family_alpha, std::max<int>(1, int(catalog.size())));
-  const SwingModelScore* best = nullptr;
-  for (auto& s : r.candidates) {
-    s.z_vs_baseline = optim::pairedZ(base.block_loss, s.block_loss);
-    s.significant = s.z_vs_baseline > r.critical_z;
-    if (s.significant && (!best || s.holdout_loss < best->holdout_loss)) best = &s;
+  std::vector<std::vector<double>> losses;
+  for (const auto& s : r.candidates) losses.push_back(s.block_loss);
+  const optim::CatalogVerdict v = optim::catalogVerdict(base.block_loss, losses, o.family_alpha);
+  r.critical_z = v.critical_z;
+  for (std::size_t k = 0; k < r.candidates.size(); ++k) {
+    r.candidates[k].z_vs_baseline = v.z[k];
+    r.candidates[k].significant = v.significant[k];
   }
   r.extended = base;
-  if (best) {
-    r.cause = best->name;
-    r.extended = *best;
-    const SwingModelScore* runner = nullptr;
-    for (const auto& s : r.candidates)
-      if (&s != best && (!runner || s.holdout_loss < runner->holdout_loss)) runner = &s;
-    if (runner) {
-      r.runner_up = runner->name;
-      r.z_vs_runner_up = optim::pairedZ(runner->block_loss, best->block_loss);
-      r.distinct_from_runner_up = r.z_vs_runner_up > r.critical_z;
-    }
+  if (v.cause >= 0) {
+    r.cause = r.candidates[std::size_t(v.cause)].name;
+    r.extended = r.candidates[std::size_t(v.cause)];
+    if (v.runner_up >= 0) r.runner_up = r.candidates[std::size_t(v.runner_up)].name;
+    r.z_vs_runner_up = v.z_vs_runner_up;
+    r.distinct_from_runner_up = v.distinct_from_runner_up;
   }
   r.unexplained = unexplained(c, r.extended, r.critical_z);
   r.fully_explained = r.unexplained.empty();

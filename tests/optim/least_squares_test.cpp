@@ -43,6 +43,64 @@ TEST(LeastSquares, RecoversAnExponentialAndItsUncertainty) {
   EXPECT_NEAR(sd / reported_sd, 1.0, 0.35) << "scatter " << sd << " vs reported " << reported_sd;
 }
 
+TEST(LeastSquares, BatchJacobianGivesTheSameFit) {
+  // The batch hook only changes how the Jacobian's points are evaluated:
+  // the path, the solution and the covariance are bit-identical.
+  const std::vector<double> t{0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0};
+  const std::vector<double> y{2.1, 1.4, 1.0, 0.72, 0.48, 0.36, 0.24};
+  optim::LeastSquaresProblem p;
+  p.residuals = [&](const std::vector<double>& x) {
+    std::vector<double> r;
+    for (std::size_t i = 0; i < t.size(); ++i) r.push_back(y[i] - x[0] * std::exp(x[1] * t[i]));
+    return r;
+  };
+  p.start = {1.0, 0.0};
+  p.lower = {0.0, -5.0};
+  p.upper = {10.0, 5.0};
+  const auto plain = optim::levenbergMarquardt(p);
+  int batches = 0;
+  p.batch_residuals = [&](const std::vector<std::vector<double>>& points) {
+    ++batches;
+    std::vector<std::vector<double>> out(points.size());
+    optim::parallelFor(points.size(), 2, [&](std::size_t i) { out[i] = p.residuals(points[i]); });
+    return out;
+  };
+  const auto batched = optim::levenbergMarquardt(p);
+  EXPECT_GT(batches, 1);
+  EXPECT_EQ(plain.x, batched.x);
+  EXPECT_EQ(plain.iterations, batched.iterations);
+  EXPECT_EQ(plain.evaluations, batched.evaluations);
+  EXPECT_EQ(plain.inverse_normal_matrix, batched.inverse_normal_matrix);
+}
+
+TEST(ModelSelection, CatalogVerdictNamesTheSignificantBestAndItsRunnerUp) {
+  // 20 items; the baseline's loss 10 ± noise. Candidate 0 gains 0.1 (no
+  // more than chance), 1 gains 3 and 2 gains 5 on every item with the same
+  // small spread: 2 is the cause, 1 the runner-up, distinguishable.
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.5);
+  std::vector<double> base;
+  std::vector<std::vector<double>> cand(3);
+  for (int i = 0; i < 20; ++i) {
+    base.push_back(10.0 + noise(rng));
+    cand[0].push_back(base.back() - 0.1 + noise(rng));
+    cand[1].push_back(base.back() - 3.0 + noise(rng));
+    cand[2].push_back(base.back() - 5.0 + noise(rng));
+  }
+  const auto v = optim::catalogVerdict(base, cand, 0.01);
+  EXPECT_NEAR(v.critical_z, optim::bonferroniCriticalZ(0.01, 3), 1e-12);
+  EXPECT_FALSE(v.significant[0]);
+  EXPECT_TRUE(v.significant[1]);
+  EXPECT_TRUE(v.significant[2]);
+  EXPECT_EQ(v.cause, 2);
+  EXPECT_EQ(v.runner_up, 1);
+  EXPECT_TRUE(v.distinct_from_runner_up);
+  // Nothing gains: no cause, no runner-up.
+  const auto none = optim::catalogVerdict(base, {cand[0]}, 0.01);
+  EXPECT_EQ(none.cause, -1);
+  EXPECT_EQ(none.runner_up, -1);
+}
+
 TEST(LeastSquares, StopsAtAnActiveBound) {
   optim::LeastSquaresProblem p;
   p.residuals = [](const std::vector<double>& x) { return std::vector<double>{x[0] - 3.0}; };
