@@ -63,5 +63,33 @@ TEST(DiagnoseSwingCli, BadInputIsExitTwoNamingFileLineAndColumn) {
   EXPECT_FALSE(fs::exists(dir / "o.json"));
 }
 
+// An OpenSim .mot (no clubhead data: the events come from --events),
+// read with --format mot whatever its extension, compared on the joints it
+// maps, the catalog cut to one candidate.
+TEST(DiagnoseSwingCli, MotionFileWithGivenEvents) {
+  const fs::path dir = test_support::freshTempDir("diagnose_swing", "mot");
+  std::string mot = "swing\ninDegrees=yes\nendheader\ntime\tpelvis_rotation\tlumbar_rotation\tarm_flex_r\n";
+  for (int i = 0; i <= 120; ++i) {
+    const double t = 0.01 * i, top = 0.9, impact = 1.17;
+    const double turn = t <= top ? -t / top : -1.0 + (t - top) / (impact - top) * 1.4;
+    mot += std::to_string(t) + "\t" + std::to_string(60.0 * turn) + "\t" + std::to_string(45.0 * turn) + "\t" +
+           std::to_string(30.0) + "\n";
+  }
+  std::ofstream(dir / "swing.txt") << mot;
+  const fs::path json = dir / "out.json";
+  ASSERT_EQ(run("diagnose-swing", (dir / "swing.txt").string() + " --format mot --events 0,0.9,1.17 --no-timing-fit "
+                                      "--candidates torso_passive --threads 2 --json " + json.string(),
+                dir / "log.txt"),
+            0)
+      << slurp(dir / "log.txt");
+  const auto j = nlohmann::json::parse(slurp(json));
+  EXPECT_EQ(j["input"]["format"], "mot");
+  EXPECT_EQ(j["events"]["how"], "given");
+  EXPECT_DOUBLE_EQ(j["events"]["top_s"].get<double>(), 0.9);
+  EXPECT_EQ(j["channels"], nlohmann::json({"pelvis_rotation", "torso_rotation", "trail_shoulder_flex_ext"}));
+  EXPECT_TRUE(j["best_timings"].is_null());
+  EXPECT_EQ(j["candidates"].size(), 1u);
+}
+
 }  // namespace
 }  // namespace golfdrive
