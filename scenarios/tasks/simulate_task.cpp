@@ -74,9 +74,8 @@ std::string strikeName(const DriveResult& r) {
 json shaftJson(const DriveResult& r) {
   const DriveResult::ShaftExtremes& e = r.shaft_extremes;
   const auto at = [](double value_mm, double t) { return json{{"mm", value_mm}, {"time_s", t}}; };
-  return {{"within_valid_range", r.shaft_range.within_valid_range},
+  json j = {{"within_valid_range", r.shaft_range.within_valid_range},
           {"fraction_of_valid_range", r.shaft_range.fraction_of_range},
-          {"left_valid_range_at_s", nullable(e.left_range_at_s >= 0.0, e.left_range_at_s)},
           {"max_tip_deflection_mm", units::mToMm(r.shaft_range.tip_deflection_m)},
           {"max_bending_slope_deg", units::radToDeg(r.shaft_range.bending_slope_rad)},
           {"max_lag", at(units::mToMm(e.max_lag_m), e.max_lag_time_s)},
@@ -84,6 +83,9 @@ json shaftJson(const DriveResult& r) {
           {"max_toe_down", at(units::mToMm(e.max_toe_down_m), e.max_toe_down_time_s)},
           {"max_toe_up", at(units::mToMm(e.max_toe_up_m), e.max_toe_up_time_s)},
           {"max_twist", {{"deg", units::radToDeg(e.max_twist_rad)}, {"time_s", e.max_twist_time_s}}}};
+  // Only a swing that left the range has a time it left it.
+  if (e.left_range_at_s >= 0.0) j["left_valid_range_at_s"] = e.left_range_at_s;
+  return j;
 }
 
 json feasibilityJson(const golfer::FeasibilityReport& f) {
