@@ -10,6 +10,7 @@
 
 #include "core/vec3.h"
 #include "golfer/anatomy.h"
+#include "golfer/extensions.h"
 #include "golfer/joints.h"
 #include "golfer/muscles.h"
 
@@ -75,6 +76,8 @@ struct GolferParams {
   /// Range of motion (min, max) per coordinate, what the feasibility
   /// monitor tests (thesis Sec. 3.5.3 item 1): a golfer's own flexibility.
   std::array<std::pair<double, double>, kNumCoords> range_of_motion = rangeOfMotion();
+  /// Model extensions (golfer/extensions.h), all off by default.
+  GolferExtensions extensions;
 };
 
 /// Solves Eq. 3.6 subject to loop closure and joint ranges with Ipopt.

@@ -17,10 +17,12 @@
 ///   golfer/muscles.h        torque generators, passive torques, the schedule
 ///   golfer/address.h        the address pose and the golfer's parameters
 ///   golfer/golfer_system.h  the Simbody system and the swing
+///   golfer/extensions.h     the catalog of model extensions (lumbar joint, ...)
 ///   golfer/feasibility.h    the ball window and the feasibility monitor
 
 #include "golfer/address.h"
 #include "golfer/anatomy.h"
+#include "golfer/extensions.h"
 #include "golfer/feasibility.h"
 #include "golfer/golfer_system.h"
 #include "golfer/joints.h"

@@ -19,6 +19,13 @@ struct Generator {
 std::vector<Generator> generators(const MuscleParams& m, const ActivationSchedule& s);
 /// Net torque of both generators of `g` at time t and joint rate u.
 double generatorTorque(const MuscleParams& m, const Generator& g, double t, double u);
+/// The muscle parameters the system uses: the golfer's, with the pelvis_range
+/// extension's passive curve when it is on (equal to g.muscles when off).
+MuscleParams effectiveMuscles(const GolferParams& g);
+/// The lumbar extension's generator pair: the torso pair's timings, ω_max
+/// and direction, with the lumbar maximum torque (`gens` holds the torso's).
+Generator lumbarGenerator(const MuscleParams& m, const LumbarExtension& l,
+                          const std::vector<Generator>& gens);
 /// Throws InputError unless the body size and muscle strengths are physical.
 void validateGolfer(const GolferParams& g);
 

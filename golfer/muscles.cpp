@@ -140,6 +140,31 @@ void validateGolfer(const GolferParams& g) {
                        " must have min < max (got " + std::to_string(lo) + ", " +
                        std::to_string(hi) + ")");
   }
+  validateExtensions(g.extensions);
+}
+
+MuscleParams effectiveMuscles(const GolferParams& g) {
+  MuscleParams m = g.muscles;
+  const PelvisRangeExtension& r = g.extensions.pelvis_range;
+  if (r.enabled) {
+    PassiveCurve& c = m.passive[kPelvisRotation];
+    c.theta1_rad *= r.breakpoint_scale;
+    c.theta2_rad *= r.breakpoint_scale;
+    c.k1_Nm *= r.stiffness_scale;
+    c.k3_Nm *= r.stiffness_scale;
+  }
+  return m;
+}
+
+Generator lumbarGenerator(const MuscleParams& m, const LumbarExtension& l,
+                          const std::vector<Generator>& gens) {
+  for (Generator g : gens)
+    if (g.coord == kTorsoRotation) {
+      g.T_ds = l.max_torque_Nm;
+      g.T_bs = m.backswing_torque_fraction * l.max_torque_Nm;
+      return g;
+    }
+  throw std::logic_error("lumbarGenerator: no torso generator");
 }
 
 GeneratorOutput generatorOutputs(const MuscleParams& m, const ActivationSchedule& s, double t,

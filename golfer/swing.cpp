@@ -34,7 +34,7 @@ const std::map<std::string, IntegratorFactory>& integrators() {
   return m;
 }
 
-std::vector<std::string> columnNames() {
+std::vector<std::string> columnNames(const GolferSystem::Impl& g) {
   std::vector<std::string> c{"time_s"};
   for (const auto& j : jointTable()) c.push_back(std::string(j.name) + "_" + j.unit);
   for (const auto& j : jointTable())
@@ -50,14 +50,39 @@ std::vector<std::string> columnNames() {
   for (const char* n : {"clubhead_speed_mps", "loop_error_m", "kinetic_energy_J",
                         "potential_energy_J", "active_work_J", "passive_work_J"})
     c.push_back(n);
+  for (const char* n : {"pelvis_rotation_global_rad", "thorax_rotation_global_rad", "x_factor_rad"})
+    c.push_back(n);
+  for (const ExtensionCoord& e : g.ext_coords) c.push_back(e.column);
   return c;
+}
+
+// Rotation about Ground +Y of a horizontal direction, from +X: + toward
+// the target for a golfer facing +Z (a turn about +Y takes +X to -Z).
+double angleAboutGroundY(const Vec3& v) { return std::atan2(-v[2], v[0]); }
+
+// The segment angles motion capture measures (thesis Fig. 4.8: about the
+// global Y axis): the pelvis's lead-hip direction (its frame's +x) and the
+// shoulder line (trail to lead shoulder centre: the acromion markers' line,
+// the acromia lying on it 40 mm further out, skeleton.cpp; with the
+// shoulder_girdle extension it moves with the girdles), each projected on
+// the ground plane; the X-factor is their difference, in (-pi, pi].
+struct SegmentAngles {
+  double pelvis_rad, thorax_rad, x_factor_rad;
+};
+SegmentAngles segmentAngles(const GolferSystem::Impl& g, const SimTK::State& s) {
+  SegmentAngles a;
+  a.pelvis_rad = angleAboutGroundY(g.bodies[kPelvis].getBodyRotation(s).x().asVec3());
+  a.thorax_rad = angleAboutGroundY(g.bodies[kLeadUpperArm].getBodyOriginLocation(s) -
+                                   g.bodies[kTrailUpperArm].getBodyOriginLocation(s));
+  a.x_factor_rad = std::remainder(a.thorax_rad - a.pelvis_rad, 2.0 * SimTK::Pi);
+  return a;
 }
 
 std::vector<double> row(GolferSystem::Impl& g, const SimTK::State& s) {
   g.system.realize(s, SimTK::Stage::Velocity);
   const auto q = g.q(s), u = g.u(s);
   GeneratorOutput out;
-  addOutputs(g.params.muscles, g.schedule, g.gens, s.getTime(), q, u, out);
+  addOutputs(g.muscles, g.schedule, g.gens, s.getTime(), q, u, out);
   std::vector<double> r{s.getTime()};
   r.insert(r.end(), q.begin(), q.end());
   r.insert(r.end(), u.begin(), u.end());
@@ -71,6 +96,10 @@ std::vector<double> row(GolferSystem::Impl& g, const SimTK::State& s) {
   r.push_back(g.system.calcPotentialEnergy(s));
   r.push_back(g.activeWork(s));
   r.push_back(g.passiveWork(s));
+  const SegmentAngles a = segmentAngles(g, s);
+  r.insert(r.end(), {a.pelvis_rad, a.thorax_rad, a.x_factor_rad});
+  const std::vector<double> ext = extensionValues(g, s);
+  r.insert(r.end(), ext.begin(), ext.end());
   return r;
 }
 
@@ -214,7 +243,7 @@ SwingResult simulateSwing(GolferSystem& golfer, const StepObserver& observer,
   const std::clock_t cpu0 = std::clock();
   SwingResult r;
   const bool sampling = settings.sample_interval_s >= 0;
-  if (sampling) r.columns = columnNames();
+  if (sampling) r.columns = columnNames(g);
 
   SimTK::State s = g.state;
   g.system.realize(s, SimTK::Stage::Acceleration);

@@ -33,13 +33,14 @@ public:
       u[c] = U[m_g.u_index[c]];
     }
     GeneratorOutput out;
-    addOutputs(m_g.params.muscles, m_g.schedule, m_g.gens, s.getTime(), q, u, out);
+    addOutputs(m_g.muscles, m_g.schedule, m_g.gens, s.getTime(), q, u, out);
     double p_active = 0.0, p_passive = 0.0;
     for (int c = 0; c < kNumCoords; ++c) {
       mobility_forces[m_g.u_index[c]] += out.active[c] + out.passive[c];
       p_active += out.active[c] * u[c];
       p_passive += out.passive[c] * u[c];
     }
+    if (!m_g.ext_coords.empty()) addExtensionForces(m_g, s, mobility_forces, p_active, p_passive);
     SimTK::Vector& zdot = s.updZDot(m_g.forces.getMySubsystemIndex());
     zdot[m_g.work_z] = p_active;
     zdot[m_g.work_z + 1] = p_passive;
@@ -51,6 +52,13 @@ private:
   GolferSystem::Impl& m_g;
 };
 
+// The generators of the current schedule (and the lumbar extension's pair).
+void setGenerators(GolferSystem::Impl& g) {
+  g.gens = generators(g.muscles, g.schedule);
+  if (g.params.extensions.lumbar.enabled)
+    g.lumbar_gen = lumbarGenerator(g.muscles, g.params.extensions.lumbar, g.gens);
+}
+
 void build(GolferSystem& golfer, GolferSystem::Impl& g, const shaft::ClubModel& club,
            const AddressPose& pose) {
   Adjustments adj;
@@ -58,21 +66,31 @@ void build(GolferSystem& golfer, GolferSystem::Impl& g, const shaft::ClubModel& 
   adj.lead_shoulder_offset = toSimTK(pose.lead_shoulder_offset_InTorso_m);
   adj.trail_shoulder_offset = toSimTK(pose.trail_shoulder_offset_InTorso_m);
   g.skeleton = buildSkeleton(g.params.body, adj);
-  g.gens = generators(g.params.muscles, g.schedule);
+  setGenerators(g);
 
+  const GolferExtensions& ext = g.params.extensions;
   for (int i = 0; i < kNumBodies; ++i) {
     const SkeletonBody& sb = g.skeleton.bodies[i];
     const SkeletonJoint& j = sb.joint;
-    MobilizedBody& parent = j.parent < 0 ? g.matter.updGround() : g.bodies[j.parent];
-    const SimTK::Body body = sb.massless ? SimTK::Body(SimTK::Body::Massless())
-                                         : SimTK::Body(SimTK::Body::Rigid(sb.mass));
+    MobilizedBody* parent = j.parent < 0 ? &g.matter.updGround() : &g.bodies[j.parent];
+    Transform X_PF = j.X_PF;
+    if (i == kTorso && ext.lumbar.enabled) {
+      g.bodies[i] = addTorso(g, *parent, sb);
+      g.slots[j.first_coord] = {i, 0};
+      continue;
+    }
+    if ((i == kLeadUpperArm || i == kTrailUpperArm) && ext.shoulder_girdle.enabled)
+      parent = &shoulderParent(g, *parent, BodyIndex(i), X_PF);
+    const SimTK::Body body =
+        sb.massless ? SimTK::Body(SimTK::Body::Massless())
+                    : SimTK::Body(SimTK::Body::Rigid(i == kPelvis ? pelvisMass(g, sb) : sb.mass));
     switch (j.type) {
       case JointType::Slider:
-        g.bodies[i] = MobilizedBody::Slider(parent, j.X_PF, body, j.X_BM);
+        g.bodies[i] = MobilizedBody::Slider(*parent, X_PF, body, j.X_BM);
         break;
-      case JointType::Pin: g.bodies[i] = MobilizedBody::Pin(parent, j.X_PF, body, j.X_BM); break;
+      case JointType::Pin: g.bodies[i] = MobilizedBody::Pin(*parent, X_PF, body, j.X_BM); break;
       case JointType::Universal:
-        g.bodies[i] = MobilizedBody::Universal(parent, j.X_PF, body, j.X_BM);
+        g.bodies[i] = MobilizedBody::Universal(*parent, X_PF, body, j.X_BM);
         g.slots[j.first_coord + 1] = {i, 1};
         break;
     }
@@ -98,6 +116,7 @@ void build(GolferSystem& golfer, GolferSystem::Impl& g, const shaft::ClubModel& 
     g.q_index[c] = int(b.getFirstQIndex(g.state)) + g.slots[c].mobility;
     g.u_index[c] = int(b.getFirstUIndex(g.state)) + g.slots[c].mobility;
   }
+  indexExtensionCoords(g, g.state);
   for (int c = 0; c < kNumCoords; ++c)
     g.bodies[g.slots[c].body].setOneQ(g.state, g.slots[c].mobility, pose.q[c]);
   // The pelvis stays on its slider through the backswing (Sec. 3.1.3).
@@ -155,6 +174,7 @@ GolferSystem::GolferSystem(const GolferParams& g, const shaft::ClubModel& club,
     : m_impl(std::make_unique<Impl>()) {
   validateGolfer(g);
   m_impl->params = g;
+  m_impl->muscles = effectiveMuscles(g);
   m_impl->schedule = schedule;
   m_impl->settings = settings;
   m_impl->pose = pose;
@@ -175,7 +195,7 @@ double GolferSystem::loopError() const { return m_impl->loopError(m_impl->state)
 
 void GolferSystem::setSchedule(const ActivationSchedule& schedule) {
   m_impl->schedule = schedule;
-  m_impl->gens = generators(m_impl->params.muscles, schedule);
+  setGenerators(*m_impl);
 }
 const ActivationSchedule& GolferSystem::schedule() const { return m_impl->schedule; }
 const GolferParams& GolferSystem::params() const { return m_impl->params; }

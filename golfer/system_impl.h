@@ -3,6 +3,7 @@
 #include <Simbody.h>
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include "golfer/golfer_internal.h"
@@ -17,8 +18,18 @@ struct CoordSlot {
   int mobility;
 };
 
+/// A coordinate an extension adds (golfer/extensions.h), outside the 13.
+struct ExtensionCoord {
+  enum class Kind { Lumbar, LeadGirdle, TrailGirdle };
+  Kind kind;
+  std::string column;  ///< its swing column
+  int body;            ///< index into GolferSystem::Impl::ext_bodies (one mobility)
+  int q_index = 0, u_index = 0;
+};
+
 struct GolferSystem::Impl {
   GolferParams params;
+  MuscleParams muscles;  ///< effectiveMuscles(params): what the generators use
   ActivationSchedule schedule;
   SwingSettings settings;
   Skeleton skeleton;
@@ -38,6 +49,11 @@ struct GolferSystem::Impl {
   AddressPose pose;
   const shaft::ClubModel* club_model = nullptr;
   std::vector<SwingEvent> events;  ///< as added to the system, in order
+  // Extensions: their mobilized bodies (at most three), coordinates and
+  // the lumbar generator pair (empty / unused with every extension off).
+  std::vector<SimTK::MobilizedBody> ext_bodies;
+  std::vector<ExtensionCoord> ext_coords;
+  Generator lumbar_gen{};
 
   std::array<double, kNumCoords> q(const SimTK::State& s) const;
   std::array<double, kNumCoords> u(const SimTK::State& s) const;
@@ -58,6 +74,26 @@ struct SystemInternals {
   static GolferSystem::Impl& of(GolferSystem& golfer) { return *golfer.m_impl; }
   static const GolferSystem::Impl& of(const GolferSystem& golfer) { return *golfer.m_impl; }
 };
+
+// The extensions' part of the system (extension_system.cpp).
+/// The pelvis's mass properties: less the lumbar segment's share when the
+/// lumbar extension is on.
+SimTK::MassProperties pelvisMass(const GolferSystem::Impl& g, const SkeletonBody& pelvis);
+/// The torso on the pelvis: one pin, or with the lumbar extension the
+/// lumbar segment's pin and then the torso's, about the same axis.
+SimTK::MobilizedBody addTorso(GolferSystem::Impl& g, SimTK::MobilizedBody& pelvis,
+                              const SkeletonBody& torso);
+/// The body an upper arm hangs from: the torso, or the girdle slider on it.
+/// `X_PF` (the shoulder frame on the torso) is changed to the girdle's.
+SimTK::MobilizedBody& shoulderParent(GolferSystem::Impl& g, SimTK::MobilizedBody& torso,
+                                     BodyIndex upper_arm, SimTK::Transform& X_PF);
+/// System q and u indices of the extension coordinates (from Model stage).
+void indexExtensionCoords(GolferSystem::Impl& g, const SimTK::State& s);
+/// Adds the extensions' generalised forces; their powers to p_active, p_passive.
+void addExtensionForces(const GolferSystem::Impl& g, const SimTK::State& s,
+                        SimTK::Vector& mobility_forces, double& p_active, double& p_passive);
+/// Each extension coordinate's value, in ext_coords order.
+std::vector<double> extensionValues(const GolferSystem::Impl& g, const SimTK::State& s);
 
 /// Adds one TriggeredEventHandler per event to `g.system` (before topology).
 void addEventHandlers(GolferSystem& golfer, GolferSystem::Impl& g);
