@@ -65,16 +65,23 @@ double angleAboutGroundY(const Vec3& v) { return std::atan2(-v[2], v[0]); }
 // shoulder line (trail to lead shoulder centre: the acromion markers' line,
 // the acromia lying on it 40 mm further out, skeleton.cpp; with the
 // shoulder_girdle extension it moves with the girdles), each projected on
-// the ground plane; the X-factor is their difference, in (-pi, pi].
+// the ground plane; the X-factor is their difference, in (-pi, pi]. Kept
+// continuous through the swing: the pelvis angle is taken within pi of its
+// joint coordinate (it turns on a pin about +Y, so the two agree), the
+// thorax as the pelvis angle plus the X-factor.
 struct SegmentAngles {
   double pelvis_rad, thorax_rad, x_factor_rad;
 };
 SegmentAngles segmentAngles(const GolferSystem::Impl& g, const SimTK::State& s) {
+  const double kTurn = 2.0 * SimTK::Pi;
+  const double pelvis_q = g.bodies[kPelvis].getOneQ(s, 0);
+  const double pelvis = angleAboutGroundY(g.bodies[kPelvis].getBodyRotation(s).x().asVec3());
+  const double thorax = angleAboutGroundY(g.bodies[kLeadUpperArm].getBodyOriginLocation(s) -
+                                          g.bodies[kTrailUpperArm].getBodyOriginLocation(s));
   SegmentAngles a;
-  a.pelvis_rad = angleAboutGroundY(g.bodies[kPelvis].getBodyRotation(s).x().asVec3());
-  a.thorax_rad = angleAboutGroundY(g.bodies[kLeadUpperArm].getBodyOriginLocation(s) -
-                                   g.bodies[kTrailUpperArm].getBodyOriginLocation(s));
-  a.x_factor_rad = std::remainder(a.thorax_rad - a.pelvis_rad, 2.0 * SimTK::Pi);
+  a.pelvis_rad = pelvis_q + std::remainder(pelvis - pelvis_q, kTurn);
+  a.x_factor_rad = std::remainder(thorax - a.pelvis_rad, kTurn);
+  a.thorax_rad = a.pelvis_rad + a.x_factor_rad;
   return a;
 }
 

@@ -61,10 +61,10 @@ Effects effects(const SwingResult& r) {
 void print(const char* what, const SwingResult& r) {
   const Effects e = effects(r);
   std::printf("  %-28s X-factor at top %6.1f deg, thorax at top %6.1f deg, pelvis at impact "
-              "%6.1f deg, %.1f mph, power balance %.1e\n",
+              "%6.1f deg, %.1f mph there (peak %.1f mph), power balance %.1e\n",
               what, units::radToDeg(e.x_factor_top_rad), units::radToDeg(e.thorax_top_rad),
               units::radToDeg(e.pelvis_impact_rad), units::mpsToMph(e.speed_mps),
-              r.powerBalanceError());
+              units::mpsToMph(r.peak_clubhead_speed_mps), r.powerBalanceError());
 }
 
 const SwingResult& plainSwing() {
