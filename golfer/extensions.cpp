@@ -33,10 +33,11 @@ const std::vector<ExtensionDef>& definitions() {
        "torso long axis; linear passive stiffness and damping, and a generator pair on the "
        "torso generators' timings",
        [](GolferExtensions& e) -> bool& { return e.lumbar.enabled; },
-       {{{"stiffness_Nm_per_rad", "N·m/rad", 20.0, 5.0, 1e5,
-          "default: the Table 3.2 trunk curve's slope at neutral (18.5 N·m/rad), so the two "
-          "series joints are equally compliant near neutral; 1e5 locks the joint (the plain "
-          "model)"},
+       {{{"stiffness_Nm_per_rad", "N·m/rad", 200.0, 5.0, 1e5,
+          "default: turns the lumbar joint 13 deg at the top of the Table 4.4 backswing, near "
+          "the lumbar spine's axial range (about 2 deg per level each way, ~10 deg over L1-S1, "
+          "White & Panjabi 1990); 5 is below the Table 3.2 trunk curve's 18.5 N·m/rad slope at "
+          "neutral; 1e5 locks the joint (the plain model)"},
          [](GolferExtensions& e) -> double& { return e.lumbar.stiffness_Nm_per_rad; }},
         {{"damping_Nms_per_rad", "N·m·s/rad", 0.1, 0.0, 50.0,
           "default: c1 of Eq. 3.5 (Yamaguchi), every other joint's damping"},

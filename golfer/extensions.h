@@ -27,7 +27,7 @@ namespace golfdrive::golfer {
 struct LumbarExtension {
   bool enabled = false;
   /// Linear passive stiffness about the neutral (address) angle, N·m/rad.
-  double stiffness_Nm_per_rad = 20.0;
+  double stiffness_Nm_per_rad = 200.0;
   double damping_Nms_per_rad = 0.1;
   /// The lumbar generator's downswing isometric torque; its backswing
   /// generator is MuscleParams::backswing_torque_fraction of it. Both follow

@@ -164,6 +164,9 @@ TEST(Extensions, ASofterLumbarJointGivesMoreXFactorAtTheTop) {
     char what[64];
     std::snprintf(what, sizeof what, "lumbar %g N·m/rad", k);
     print(what, r);
+    std::printf("  %-28s lumbar rotation at top %.1f deg, torso_rotation %.1f deg\n", "",
+                units::radToDeg(at(r, "lumbar_rotation_rad", r.top_of_backswing_s)),
+                units::radToDeg(at(r, "torso_rotation_rad", r.top_of_backswing_s)));
     EXPECT_GT(std::abs(e.x_factor_top_rad), previous + 0.01) << k;
     previous = std::abs(e.x_factor_top_rad);
   }
@@ -204,6 +207,8 @@ TEST(Extensions, AWiderPelvisRangeTurnsThePelvisFurther) {
   const SwingResult& p = plainSwing();
   const double top_plain = at(p, "pelvis_rotation_global_rad", p.top_of_backswing_s);
   const double top = at(r, "pelvis_rotation_global_rad", r.top_of_backswing_s);
+  std::printf("  pelvis at top %.1f deg (plain %.1f deg)\n", units::radToDeg(top),
+              units::radToDeg(top_plain));
   EXPECT_LT(top, top_plain - 0.02);  // further back at the top
 }
 
