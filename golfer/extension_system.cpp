@@ -9,7 +9,7 @@
 // vertebrae with their discs, about 9 cm of the 14.6 cm span (vertebral
 // heights, White & Panjabi 1990), so kLumbarShareOfLowerTrunk = 0.6 of the
 // lower trunk's mass properties (its centre of mass and radii of gyration,
-// uniform density). The torso (torso_rotation, the Table 3.2 curve and the
+// uniform density; that centre lies 43 mm off the tilted axis). The torso (torso_rotation, the Table 3.2 curve and the
 // torso generators) turns on the lumbar segment at the torso base as before.
 // Locked, the lumbar segment and the pelvis are exactly the plain model's
 // pelvis: the stiff-joint limit is the plain model. (Taking the segment

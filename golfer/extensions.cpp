@@ -28,10 +28,10 @@ struct ExtensionDef {
 const std::vector<ExtensionDef>& definitions() {
   static const std::vector<ExtensionDef> defs{
       {"lumbar",
-       "a lower-back axial rotation joint between the pelvis and a lumbar segment (de Leva's "
-       "middle-trunk share of the torso), in series with torso_rotation about the same tilted "
-       "torso long axis; linear passive stiffness and damping, and a generator pair on the "
-       "torso generators' timings",
+       "a lower-back axial rotation joint at L5/S1 between the pelvis and a lumbar segment (the "
+       "lower trunk above L5/S1), in series with torso_rotation about the same tilted torso "
+       "long axis; linear passive stiffness and damping, and a generator pair on the torso "
+       "generators' timings",
        [](GolferExtensions& e) -> bool& { return e.lumbar.enabled; },
        {{{"stiffness_Nm_per_rad", "N·m/rad", 200.0, 5.0, 1e5,
           "default: turns the lumbar joint 13 deg at the top of the Table 4.4 backswing, near "
@@ -64,8 +64,8 @@ const std::vector<ExtensionDef>& definitions() {
        "Sec. 6.2.2)",
        [](GolferExtensions& e) -> bool& { return e.shoulder_girdle.enabled; },
        {{{"stiffness_N_per_m", "N/m", 10000.0, 1000.0, 1e6,
-          "default: the arms' pull on the shoulders late in the downswing (~0.3 kN in this "
-          "model) protracts ~3 cm, inside the girdle's ~5 cm anterior range (clavicle ~0.15 m "
+          "default: the arms' pull on the shoulders in the downswing (~0.4 kN in this model) "
+          "protracts the lead girdle ~4 cm, inside its ~5 cm anterior range (clavicle ~0.15 m "
           "long, ~20 deg protraction); 1e6 locks it"},
          [](GolferExtensions& e) -> double& { return e.shoulder_girdle.stiffness_N_per_m; }},
         {{"damping_Ns_per_m", "N·s/m", 100.0, 0.0, 2000.0,

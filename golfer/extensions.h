@@ -20,10 +20,10 @@
 
 namespace golfdrive::golfer {
 
-/// A lumbar (L5/S1-level) axial rotation joint between the pelvis and a
-/// lumbar segment that carries part of the torso, about the same tilted
-/// torso long axis; the torso_rotation coordinate then turns the rest of
-/// the torso on the lumbar segment (the thoracic part of the rotation).
+/// A lumbar axial rotation joint at L5/S1 between the pelvis and a lumbar
+/// segment (the part of the lower trunk above it), about the same tilted
+/// torso long axis; the torso_rotation coordinate then turns the torso on
+/// the lumbar segment: the trunk's turn on the pelvis is split in two.
 struct LumbarExtension {
   bool enabled = false;
   /// Linear passive stiffness about the neutral (address) angle, N·m/rad.
