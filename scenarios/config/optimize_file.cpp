@@ -32,6 +32,20 @@ void readTeeVariable(const YamlMap& m, ScheduleSpaceOptions& space) {
            "tee_length_max_in must be greater than tee_length_min_in");
 }
 
+// `optimize.robustness` (drive/robust_cost.h): present, it switches the
+// robust cost on (enabled: false keeps the section and switches it off).
+// The draws' seed is the scenario's (scenario.cpp).
+RobustnessOptions readRobustness(const YamlMap& m) {
+  RobustnessOptions r;
+  r.enabled = m.boolean("enabled", true);
+  r.draws = m.integer("draws", {1, 256}, r.draws);
+  r.timing_noise_s = 1e-3 * m.number("timing_noise_ms", {0.1, 50.0}, 1e3 * r.timing_noise_s);
+  r.miss_penalty_yd = m.number("miss_penalty_yd", {0.0, kFeasibleCap}, r.miss_penalty_yd);
+  r.off_face_penalty_yd = m.number("off_face_penalty_yd", {0.0, kFeasibleCap}, r.off_face_penalty_yd);
+  m.finish();
+  return r;
+}
+
 /// The keys of SearchOptions in a run's section or a continuation step,
 /// each defaulting to `defaults`.
 SearchOptions readSearchOptions(const YamlMap& m, const SearchOptions& defaults) {
@@ -60,6 +74,7 @@ OptimizeOptions readOptimizeOptions(const YamlMap& m, ScheduleSpaceOptions& spac
       1e-3 * m.number("local_time_halfwidth_ms", {1, 1000}, 1e3 * o.local_time_halfwidth_s);
   o.local_ratio_halfwidth = m.number("local_ratio_halfwidth", {0.001, 1.0}, o.local_ratio_halfwidth);
   readTeeVariable(m, space);
+  if (const auto r = m.optionalMap("robustness")) o.robustness = readRobustness(*r);
   if (m.has("continuation")) {
     double shares = 0.0;
     const std::vector<YamlMap> steps = m.maps("continuation", 2, 50);

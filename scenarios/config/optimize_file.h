@@ -13,12 +13,20 @@
 ///     local_time_halfwidth_ms, local_ratio_halfwidth
 ///     optimize_tee_length, tee_length_min_in, tee_length_max_in
 ///     continuation: [{shoulder_total_Nm, share, <search keys>}, ...]
+///     robustness:                  opt-in (absent: the thesis's cost)
+///       enabled: true              false: the section kept, switched off
+///       draws: 16                  1..256 timing-noise draws per candidate
+///       timing_noise_ms: 6         0.1..50: ±h on every timing (uniform)
+///       miss_penalty_yd: 100       0..900: a missed draw's cost
+///       off_face_penalty_yd: 50    0..900: an off-face draw's cost
+///     (the draws' seed is the scenario's `seed`; drive/robust_cost.h)
 
 #include <string>
 #include <vector>
 
 #include "scenarios/config/yaml_reader.h"
 #include "scenarios/drive/drive.h"
+#include "scenarios/drive/robust_cost.h"
 #include "scenarios/drive/schedule_space.h"
 
 namespace golfdrive::scenarios {
@@ -86,6 +94,9 @@ struct OptimizeOptions : SearchOptions {
   /// at a weaker shoulder follows the optimum as the torque rises, where a
   /// search at full strength from Table 4.4 stays outside the ranges.
   std::vector<ContinuationStep> continuation;
+  /// The robust cost (drive/robust_cost.h) instead of the thesis's on the
+  /// full-cost rounds and the local stage; off unless the section is given.
+  RobustnessOptions robustness;
   /// What the run's results depend on besides these options, as its
   /// caller names it: the scenario's SHA-256 (or the club file's) and any
   /// switch of the cost. A resumed run refuses a folder whose run had a
@@ -99,7 +110,9 @@ struct OptimizeOptions : SearchOptions {
 /// local_stage, max_evals, global_share, seed, threads, population,
 /// initial_step, local_time_halfwidth_ms, local_ratio_halfwidth,
 /// search_accuracy, optimize_tee_length (bool), tee_length_min_in,
-/// tee_length_max_in (whole tees, as tee.length_in; default 1.5-4 in).
+/// tee_length_max_in (whole tees, as tee.length_in; default 1.5-4 in),
+/// robustness (a section: enabled, draws, timing_noise_ms, miss_penalty_yd,
+/// off_face_penalty_yd).
 /// `space` receives the
 /// extra variables. Unknown keys are an InputError (YamlMap::finish).
 OptimizeOptions readOptimizeOptions(const YamlMap& optimize_section, ScheduleSpaceOptions& space);

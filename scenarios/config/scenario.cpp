@@ -43,6 +43,9 @@ Scenario parse(const std::string& text, const std::string& source_name,
   if (s.task == "optimize") {
     s.optimize = readOptimizeOptions(root.map("optimize"), s.optimize_space);
     s.optimize.seed = static_cast<unsigned long long>(s.seed);
+    // Common random numbers: the robust cost's draws come from the
+    // scenario's seed, whatever seed the search is later given.
+    s.optimize.robustness.seed = static_cast<std::uint64_t>(s.seed);
   }
   if (s.task == "noise") {
     // noise.seed defaults to the top-level seed; results headers record

@@ -98,6 +98,11 @@ Vec3 DriveInProgress::ballCentreAt(double t_s) const {
   return path.back().position_m_InG;
 }
 
+const char* strikeOutcome(const DriveResult& r) {
+  if (!r.impact_found) return "missed";
+  return r.flown ? "face" : "off_face";
+}
+
 DriveResult simulateDrive(const DriveSetup& setup, const DriveAtAddress& rig,
                           const DriveObservers& observers) {
   const auto wall0 = std::chrono::steady_clock::now();

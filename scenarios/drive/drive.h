@@ -140,6 +140,11 @@ struct DriveObservers {
 DriveResult simulateDrive(const DriveSetup& setup, const DriveAtAddress& rig,
                           const DriveObservers& observers = {});
 
+/// How a drive met its ball, as the timing-noise study counts it:
+/// "face" (struck inside the face outline and flown), "off_face" (the face
+/// reached the ball outside its outline: not flown), "missed" (no contact).
+const char* strikeOutcome(const DriveResult& r);
+
 /// Where the swing passes through thesis Sec. 3.5.3's ball window as the
 /// optimiser's cost sees it (after the downswing starts, a ball touching
 /// the face centre, ball centre = face centre + radius × face normal, at

@@ -39,30 +39,15 @@
 
 #include "golfer/golfer.h"
 #include "scenarios/drive/drive.h"
+#include "scenarios/drive/timing_noise.h"
 #include "scenarios/config/scenario.h"
 
 namespace golfdrive::scenarios {
 
-/// The 21 timing variables of Table 3.4 (the schedule's `..._s` keys).
-inline constexpr int kNumTimings = 21;
-using Timings = std::array<double, kNumTimings>;
-/// Their schedule key names, in ActivationSchedule's order.
-const std::array<const char*, kNumTimings>& timingNames();
-Timings timingsOf(const golfer::ActivationSchedule& s);
-void setTimings(golfer::ActivationSchedule& s, const Timings& t_s);
-
 /// Every swing's offsets (s), drawn in swing order, timing after timing,
-/// from one std::mt19937_64(seed): the same seed gives the same offsets
-/// whatever the thread count.
+/// from one std::mt19937_64(seed) (drive/timing_noise.h): the same seed
+/// gives the same offsets whatever the thread count.
 std::vector<Timings> drawTimingOffsets(const NoiseOptions& options);
-
-/// A noisy schedule and how many of its times had to be moved to keep the
-/// sequencing (0: the noisy times as drawn).
-struct NoisySchedule {
-  golfer::ActivationSchedule schedule;
-  int sequencing_clamps = 0;
-};
-NoisySchedule noisySchedule(const golfer::ActivationSchedule& nominal, const Timings& offsets_s);
 
 /// One swing of the study.
 struct NoiseSwing {

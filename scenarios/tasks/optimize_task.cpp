@@ -113,6 +113,22 @@ EvaluationDetail detailOf(const SwingEvaluation& e) {
           units::mpsToMph(e.struck ? e.delivery.clubhead_speed_mps : e.peak_clubhead_speed_mps)};
 }
 
+/// A robust evaluation's detail: its robust cost, the nominal swing's level
+/// and figures.
+EvaluationDetail detailOf(const RobustEvaluation& e) {
+  EvaluationDetail d = detailOf(e.nominal);
+  d.cost = e.cost;
+  return d;
+}
+
+nlohmann::json robustnessJson(const RobustnessOptions& r) {
+  return {{"draws", r.draws},
+          {"timing_noise_ms", 1e3 * r.timing_noise_s},
+          {"miss_penalty_yd", r.miss_penalty_yd},
+          {"off_face_penalty_yd", r.off_face_penalty_yd},
+          {"seed", r.seed}};
+}
+
 /// A finished stage's record (optim::resultToJson), read back on resume.
 bool loadStage(const std::string& path, optim::MinimizeResult& r) {
   std::string text;  // as the root reads it: every process of a run resumes alike
@@ -156,7 +172,7 @@ nlohmann::json runIdentity(const OptimizeOptions& o) {
   for (const auto& c : o.continuation)
     steps.push_back({c.shoulder_total_torque_Nm, c.share, c.global_share, c.explore_share,
                      c.restarts, c.initial_step, c.search_accuracy});
-  return {{"problem", o.problem_identity},
+  nlohmann::json id = {{"problem", o.problem_identity},
           {"seed", o.seed},
           {"max_evaluations", o.max_evaluations},
           {"algorithm", o.algorithm},
@@ -173,6 +189,9 @@ nlohmann::json runIdentity(const OptimizeOptions& o) {
           {"local_initial_mesh", o.local_initial_mesh},
           {"local_minimum_mesh", o.local_minimum_mesh},
           {"continuation", steps}};
+  // Only a robust run names its robustness: an older run's record stays valid.
+  if (o.robustness.enabled) id["robustness"] = robustnessJson(o.robustness);
+  return id;
 }
 
 /// A fresh run records its identity in out_dir/run_identity.json; a resumed
@@ -276,7 +295,16 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
   // that goes past a range of motion (or into an intersection, or the
   // ground) while the centre is below that level cannot move the search and
   // is stopped there (SwingCost::evaluate, optim::BoundedObjective).
+  // With optimize.robustness, the full-cost rounds and the local stage
+  // score the expected cost over the timing-noise draws (robust_cost.h).
+  std::unique_ptr<RobustSwingCost> robust;
+  if (o.robustness.enabled) robust = std::make_unique<RobustSwingCost>(search_setup, o.robustness, o.threads);
   const optim::BoundedObjective f_bounded = [&](const std::vector<double>& x, int worker, double bound) {
+    if (robust) {
+      const RobustEvaluation e = robust->evaluate(x, worker, bound);
+      details.add(x, detailOf(e));
+      return e.cost;
+    }
     const SwingEvaluation e = cost.evaluate(x, worker, bound);
     details.add(x, detailOf(e));
     return e.cost;
@@ -436,6 +464,12 @@ OptimizeOutcome runOptimization(const SwingOptimizationSetup& setup, const Optim
                  ? cost.evaluate(x_best, 0)
                  : SwingCost(setup, 1).evaluate(x_best, 0);
   out.cost = out.best.cost;
+  if (robust) {
+    out.robust = search_setup.swing.accuracy == setup.swing.accuracy
+                     ? robust->evaluate(x_best, 0)
+                     : RobustSwingCost(setup, o.robustness, 1).evaluate(x_best, 0);
+    out.cost = out.robust.cost;
+  }
   for (const auto& [name, r] : rounds) {
     out.evaluations += r.evaluations;
     if (name != "local") out.global_evaluations += r.evaluations;
@@ -569,6 +603,24 @@ std::string optimizeResultsJson(const SwingOptimizationSetup& setup, const Optim
   const auto x = space.toVector(out.schedule);
   for (std::size_t i = 0; i < x.size(); ++i) sched[space.variables()[i].name] = x[i];
   j["schedule"] = sched;
+  if (o.robustness.enabled) {
+    // The answer's draws (robust_cost.h): the cost above is their mean.
+    const RobustEvaluation& r = out.robust;
+    nlohmann::json rj = robustnessJson(o.robustness);
+    rj["scored"] = r.scored;
+    rj["nominal_cost"] = b.cost;
+    rj["mean_draw_cost_yd"] = r.mean_draw_cost_yd;
+    rj["counts"] = {{"struck", r.struck}, {"off_face", r.off_face}, {"missed", r.missed}, {"errors", r.errors}};
+    rj["struck_mean_carry_yd"] = r.struck_mean_carry_yd;
+    rj["struck_carry_sd_yd"] = r.struck_carry_sd_yd;
+    nlohmann::json draws = nlohmann::json::array();
+    for (const RobustDraw& d : r.draws)
+      draws.push_back({{"strike", d.strike}, {"cost_yd", d.cost_yd}, {"carry_yd", d.carry_yd},
+                       {"offline_yd", d.offline_yd}, {"clubhead_speed_mph", d.clubhead_speed_mph},
+                       {"sequencing_clamps", d.sequencing_clamps}});
+    rj["draws"] = draws;
+    j["robustness"] = rj;
+  }
   if (!out.steps.empty()) {
     nlohmann::json steps = nlohmann::json::array();
     for (std::size_t i = 0; i < out.steps.size(); ++i) {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "scenarios/config/optimize_file.h"
+#include "scenarios/drive/robust_cost.h"
 #include "scenarios/drive/swing_cost.h"
 
 namespace golfdrive::scenarios {
@@ -38,7 +39,9 @@ struct OptimizeOutcome {
   std::vector<double> x_best;        ///< repaired
   golfer::ActivationSchedule schedule;
   SwingEvaluation best;              ///< re-evaluated at x_best
-  double cost = 0;
+  /// With options.robustness: x_best's draws (robust_cost.h), re-evaluated.
+  RobustEvaluation robust;
+  double cost = 0;                   ///< the robust cost with robustness, else best.cost
   int evaluations = 0;               ///< both stages
   int global_evaluations = 0;        ///< exploration and full-cost rounds
   int explore_evaluations = 0;
