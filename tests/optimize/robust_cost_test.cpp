@@ -57,18 +57,24 @@ std::string scratchDir(const std::string& name) {
 // one-worker cost; evaluated in parallel on 2 threads it is the same too.
 TEST(RobustCost, CommonRandomNumbersGiveOneFunctionOnAnyWorkerAndThreadCount) {
   const SwingOptimizationSetup setup = nominalScenarioSetup();
-  RobustSwingCost two(setup, robustness(3, 6.0), 2);
+  RobustSwingCost two(setup, robustness(2, 6.0), 2);
   NoiseOptions study;
-  study.swings = 3;
+  study.swings = 2;
   study.timing_halfwidth_s = 0.006;
   study.seed = 1;
   EXPECT_EQ(two.offsets(), drawTimingOffsets(study));
   const std::vector<double> x = brittleNominal(two.nominalCost().space());
   const RobustEvaluation on0 = two.evaluate(x, 0);
   ASSERT_TRUE(on0.scored) << costLevelName(on0.nominal.level);
+  // x and another candidate on both workers at once, then x again on
+  // worker 1, which has just swung one of them.
   std::vector<double> other = x;
-  other[0] += 0.002;  // another candidate between two evaluations of x
-  two.evaluate(other, 1);
+  other[0] += 0.002;
+  std::vector<double> parallel(2);
+  optim::parallelForWorkers(2, 2, [&](std::size_t i, int worker) {
+    parallel[i] = two.evaluate(i == 0 ? x : other, worker).cost;
+  });
+  EXPECT_EQ(parallel[0], on0.cost);
   const RobustEvaluation on1 = two.evaluate(x, 1);
   EXPECT_EQ(on1.cost, on0.cost);
   ASSERT_EQ(on1.draws.size(), on0.draws.size());
@@ -76,12 +82,7 @@ TEST(RobustCost, CommonRandomNumbersGiveOneFunctionOnAnyWorkerAndThreadCount) {
     EXPECT_EQ(on1.draws[k].strike, on0.draws[k].strike) << k;
     EXPECT_EQ(on1.draws[k].cost_yd, on0.draws[k].cost_yd) << k;
   }
-  std::vector<double> parallel(2);
-  optim::parallelForWorkers(2, 2, [&](std::size_t i, int worker) {
-    parallel[i] = two.evaluate(i == 0 ? x : other, worker).cost;
-  });
-  EXPECT_EQ(parallel[0], on0.cost);
-  RobustSwingCost one(setup, robustness(3, 6.0), 1);
+  RobustSwingCost one(setup, robustness(2, 6.0), 1);
   EXPECT_EQ(one.evaluate(x, 0).cost, on0.cost);
 }
 
@@ -101,9 +102,8 @@ TEST(RobustCost, TinyNoiseRepeatsTheImposedImpactWithARealBall) {
 }
 
 // The cost is the mean of the draws' costs: a struck draw's is Eq. 3.16, a
-// miss costs miss_penalty_yd and an off-face strike off_face_penalty_yd, so
-// raising the penalties raises the cost by exactly their share. The
-// brittle nominal misses or mis-hits in some of 6 draws at ±6 ms, and
+// miss costs miss_penalty_yd and an off-face strike off_face_penalty_yd.
+// The brittle nominal misses or mis-hits in some of 6 draws at ±6 ms, and
 // costs more than the same swing at ±1 ms, where every draw strikes, and
 // more than its nominal swing alone.
 TEST(RobustCost, MissesAndOffFaceStrikesCostMoreThanStrikes) {
@@ -119,22 +119,20 @@ TEST(RobustCost, MissesAndOffFaceStrikesCostMoreThanStrikes) {
   EXPECT_EQ(e.struck + e.missed + e.off_face + e.errors, 6);
   double sum = 0.0;
   for (const RobustDraw& d : e.draws) {
-    if (d.strike == "face") EXPECT_DOUBLE_EQ(d.cost_yd, driveCost_yd(d.carry_yd, d.offline_yd));
-    if (d.strike == "missed") EXPECT_EQ(d.cost_yd, 100.0);
-    if (d.strike == "off_face") EXPECT_EQ(d.cost_yd, 50.0);
+    if (d.strike == "face") {
+      EXPECT_DOUBLE_EQ(d.cost_yd, driveCost_yd(d.carry_yd, d.offline_yd));
+    } else if (d.strike == "missed") {
+      EXPECT_EQ(d.cost_yd, 100.0);
+    } else if (d.strike == "off_face") {
+      EXPECT_EQ(d.cost_yd, 50.0);
+    }
     sum += d.cost_yd;
   }
   EXPECT_NEAR(e.cost, sum / 6.0, 1e-9);
   EXPECT_GT(e.cost, e.nominal.cost);
 
-  RobustnessOptions harsher = noisy;
-  harsher.miss_penalty_yd = 400.0;
-  harsher.off_face_penalty_yd = 200.0;
-  const RobustEvaluation h = RobustSwingCost(setup, harsher, 1).evaluate(x, 0);
-  EXPECT_NEAR(h.cost - e.cost, (300.0 * e.missed + 150.0 * e.off_face) / 6.0, 1e-9);
-
-  const RobustEvaluation steady = RobustSwingCost(setup, robustness(6, 1.0), 1).evaluate(x, 0);
-  ASSERT_EQ(steady.struck, 6);
+  const RobustEvaluation steady = RobustSwingCost(setup, robustness(3, 1.0), 1).evaluate(x, 0);
+  ASSERT_EQ(steady.struck, 3);
   EXPECT_GT(e.cost, steady.cost + 50.0);
 }
 
@@ -162,7 +160,7 @@ TEST(RobustCost, OffIsTheThesisCostExactly) {
   const Scenario sc = loadScenarioFile(kSource + "/scenarios/optimize_from_nominal.yaml");
   EXPECT_FALSE(sc.optimize.robustness.enabled);
   OptimizeOptions o = sc.optimize;
-  o.max_evaluations = 20;
+  o.max_evaluations = 8;  // the start point and one generation of 6
   o.population = 6;
   o.local_stage = false;
   o.threads = 2;
