@@ -71,8 +71,11 @@ protected:
 // swing's centre-face impact) strikes the face centre. 1 mm: the tee
 // offsets are written to 0.1 mm and the window point is the optimiser's
 // imposed impact, the drive's the first contact it localises to 1 µs.
+// The thesis's drivers, and the brittle and robust nominal optima
+// (docs/noise.md "Robust against brittle"): each file tees the ball where
+// its swing's centre-face impact is.
 TEST(NoiseExperimentFiles, EachDriverStrikesItsFaceCentreUnperturbed) {
-  for (const char* driver : {"A1", "A2"}) {
+  for (const char* driver : {"A1", "A2", "nominal", "robust"}) {
     const Scenario s = loadNoiseFile(std::string(GOLFDRIVE_SOURCE_DIR) +
                                           "/scenarios/experiments/timing_noise_" + driver + ".yaml");
     DriveSetup setup = s.drive;
