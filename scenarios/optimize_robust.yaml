@@ -11,6 +11,10 @@
 # robust optimum of a brittle swing lies farther than the 1 % of
 # optimize_from_nominal.yaml), then the pattern search.
 #   golfdrive optimize scenarios/optimize_robust.yaml --out results/robust --threads 2
+# Measured: 1,599 evaluations, 983 s on two threads shared with other runs;
+# robust cost -199.7 (start -133.0); the answer is schedules/optimised_robust.yaml.
+# It fits its 8 draws: 46-56 of 100 noisy swings strike the face (the
+# brittle optimum 42-54), docs/noise.md "Robust against brittle".
 name: optimize_robust
 description: Robust search around the nominal optimum (8 draws of ±6 ms timing noise), default golfer, driver A1 (rigid), 4 in tee
 task: optimize

@@ -5,6 +5,9 @@
 # 8 struck, 46 of 100 in a noise study): a short CMA-ES round (σ0 2 %),
 # then the pattern search.
 #   golfdrive optimize scenarios/optimize_robust_refine.yaml --out results/robust_refine --threads 2
+# Measured: 876 evaluations, 470 s on two threads (shared); robust cost
+# -141.1 (start -123.7), 11 of 16 draws struck; nominal swing 102.8 mph,
+# 269.5 yd; 48 and 56 of 100 noisy swings struck (seeds 1, 2), docs/noise.md.
 name: optimize_robust_refine
 description: Robust search around the robust optimum (16 draws of ±6 ms timing noise), default golfer, driver A1 (rigid), 4 in tee
 task: optimize
