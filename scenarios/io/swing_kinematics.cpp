@@ -54,6 +54,12 @@ struct ChannelColumn {
   double to_si = 1.0;
 };
 
+// The golfer's lumbar extension coordinate (golfer/extensions.h): the
+// lower back's turn on the pelvis, in series with torso_rotation, which
+// then turns the torso on the lumbar segment. Motion capture sees the
+// trunk's turn on the pelvis, their sum, as torso_rotation.
+constexpr const char* kLumbarColumn = "lumbar_rotation_rad";
+
 std::optional<ChannelColumn> channelColumn(const std::string& column) {
   for (const std::string& name : kinematicChannelNames()) {
     const bool length = name == "pelvis_x";
@@ -66,6 +72,32 @@ std::optional<ChannelColumn> channelColumn(const std::string& column) {
     }
   }
   return std::nullopt;
+}
+
+// A lumbar model's torso_rotation column is the torso on the lumbar
+// segment: the trunk's turn on the pelvis, what a measured torso_rotation
+// is, adds the lumbar coordinate.
+void addLumbarToTorso(const NumberTable& t, int lumbar_col, SwingKinematics& k) {
+  if (lumbar_col < 0) return;
+  KinematicChannel* torso = nullptr;
+  for (auto& ch : k.channels)
+    if (ch.name == "torso_rotation") torso = &ch;
+  if (!torso) {
+    k.ignored_columns.push_back(kLumbarColumn);
+    return;
+  }
+  for (std::size_t r = 0; r < t.cells.size(); ++r) {
+    const double v = t.cells[r][std::size_t(lumbar_col)];
+    if (!std::isfinite(v)) {
+      if (std::isfinite(torso->value[r]))
+        throw InputError(t.source + ":" + std::to_string(t.lines[r]) + ": column '" + kLumbarColumn +
+                         "': empty where torso_rotation has a value (their sum is the trunk on the pelvis)");
+      continue;
+    }
+    if (std::fabs(v) > kMaxKinematicAngle_rad) badCell(t, r, kLumbarColumn, v, "[-6.28319, 6.28319] rad");
+    torso->value[r] += v;
+  }
+  torso->column += "+" + std::string(kLumbarColumn);
 }
 
 SwingKinematics fromNumbers(const NumberTable& t) {
@@ -94,9 +126,14 @@ SwingKinematics fromNumbers(const NumberTable& t) {
     for (std::size_t r = 0; r < t.cells.size(); ++r) v[r] = t.cells[r][c];
     return v;
   };
+  int lumbar_col = -1;
   for (std::size_t c = 0; c < t.columns.size(); ++c) {
     const std::string& name = t.columns[c];
     if (int(c) == time_col) continue;
+    if (name == kLumbarColumn) {
+      lumbar_col = int(c);
+      continue;
+    }
     if (name == "clubhead_speed_mps" || name == "clubhead_speed_mph") {
       if (!k.clubhead_speed_mps.empty())
         throw InputError(t.source + ": column '" + name + "': the clubhead speed is given twice");
@@ -150,6 +187,7 @@ SwingKinematics fromNumbers(const NumberTable& t) {
   for (const KinematicChannel& ch : k.channels)
     if (ch.value.empty())
       throw InputError(t.source + ": an SD column for '" + ch.name + "' without its values column");
+  addLumbarToTorso(t, lumbar_col, k);
   if (k.channels.empty())
     throw InputError(t.source + ": no kinematic column (e.g. torso_rotation_deg, pelvis_x_m; "
                      "docs/swing_diagnose.md lists them)");
@@ -193,7 +231,7 @@ NumberTable numbersOfCsv(const CsvTable& table) {
     std::vector<double> cells(table.columns.size(), kNaN);
     for (std::size_t c = 0; c < table.columns.size(); ++c) {
       if (int(c) == event) continue;
-      if (!channelColumn(table.columns[c]) && table.columns[c] != "time_s" &&
+      if (!channelColumn(table.columns[c]) && table.columns[c] != "time_s" && table.columns[c] != kLumbarColumn &&
           table.columns[c].rfind("clubhead_speed_m", 0) != 0 && table.columns[c] != "face_x_m" &&
           table.columns[c] != "face_y_m")
         continue;   // carried along unread

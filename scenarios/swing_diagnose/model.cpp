@@ -8,30 +8,13 @@
 #include "scenarios/swing_diagnose/swing_diagnose_internal.h"
 
 namespace golfdrive::scenarios::swingdiag {
-namespace {
 
-// The global segment angles a measured file may give, where the model's
-// swing table does not have them: the pelvis turns about Ground's +Y
-// (pelvis_rotation is global); the thorax's turn is taken as the pelvis's
-// plus the torso's (the torso's axis is tilted 35 deg forward and 10 deg
-// away, so this overstates a horizontal-plane thorax angle by up to
-// 1 − cos 35° ≈ 18 % of the torso part), and the X-factor as the torso
-// rotation relative to the pelvis.
-void addGlobalAngles(SwingKinematics& k) {
-  const KinematicChannel* pelvis = k.channel("pelvis_rotation");
-  const KinematicChannel* torso = k.channel("torso_rotation");
-  if (!pelvis || !torso) return;
-  const KinematicChannel p = *pelvis, t = *torso;
-  if (!k.channel("pelvis_rotation_global")) k.channels.push_back({"pelvis_rotation_global", false, p.value, {}, ""});
-  if (!k.channel("thorax_rotation_global")) {
-    KinematicChannel c{"thorax_rotation_global", false, p.value, {}, ""};
-    for (std::size_t i = 0; i < c.value.size(); ++i) c.value[i] += t.value[i];
-    k.channels.push_back(c);
-  }
-  if (!k.channel("x_factor")) k.channels.push_back({"x_factor", false, t.value, {}, ""});
-}
-
-}  // namespace
+// The model's swing table is read as its swing.csv would be: its global
+// segment angles (pelvis_rotation_global_rad, thorax_rotation_global_rad,
+// x_factor_rad: the pelvis's lead-hip direction and the shoulder line about
+// Ground's +Y, + toward the target, golfer/swing.cpp) are the channels a
+// measured file gives, and a lumbar model's torso_rotation is read as the
+// trunk's turn on the pelvis (lumbar + torso, swing_kinematics.cpp).
 
 ModelEvaluator::ModelEvaluator(const DriveSetup& setup, int threads, bool events_by_speed)
     : m_setup(setup), m_events_by_speed(events_by_speed) {
@@ -68,7 +51,6 @@ ModelSwing ModelEvaluator::evaluate(const golfer::GolferParams& golfer, const go
   try {
     const DriveResult r = simulateDrive(setup, m_rigs[std::size_t(worker)]);
     SwingKinematics k = kinematicsFromColumns(r.swing.columns, r.swing.rows, "model swing");
-    addGlobalAngles(k);
     if (m_events_by_speed) {
       k.face_x_m.clear();
       k.face_y_m.clear();
