@@ -308,7 +308,9 @@ SwingDiagnoseReport diagnoseSwing(const SwingKinematics& measured, const DriveSe
       s.upper.push_back(p.upper);
       s.step.push_back(p.difference_step);
     }
-    s.evaluate = [&, k, baselines = s.start](const std::vector<double>& x, int w) {
+    const std::vector<double> baselines = s.start;
+    if (!cand.start.empty()) s.start = cand.start;
+    s.evaluate = [&, k, baselines](const std::vector<double>& x, int w) {
       // At its baseline values a candidate is the baseline: one cache entry.
       std::vector<double> key = x == baselines ? timingKey(timings) : std::vector<double>{double(k)};
       if (x != baselines) {

@@ -73,15 +73,20 @@ const std::vector<SwingPhase>& swingPhases();
 
 /// A named golfer-model extension: its parameters (each with the value at
 /// which it changes nothing and its plausible bounds) and how they change
-/// the golfer. `apply` gets the values in the order of `parameters`. A new
-/// golfer extension (a lumbar joint, a pelvis range, a shoulder girdle)
-/// joins with one entry whose `apply` sets the GolferParams fields it adds.
+/// the golfer. `apply` gets the values in the order of `parameters`. A
+/// golfer extension (golfer/extensions.h: lumbar, pelvis_range,
+/// shoulder_girdle) joins with one entry whose `apply` switches it on and
+/// sets its parameters by name. Extensions keep the address pose (their
+/// coordinates are zero there), so one address solve serves every point.
 struct SwingCandidate {
   std::string name;
   std::string description;
   std::vector<ExtensionParameter> parameters;
   std::function<void(const double* values, golfer::GolferParams& golfer)> apply;
   std::vector<std::string> nests;   ///< candidates that are special cases of this one
+  /// Where the fit starts, in `parameters` order; empty: at the baselines
+  /// (an extension whose parameters act only away from its baseline).
+  std::vector<double> start;
 };
 
 /// The catalog, in its fixed order.
