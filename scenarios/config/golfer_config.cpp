@@ -6,6 +6,7 @@
 
 #include "core/input_error.h"
 #include "core/units.h"
+#include "golfer/extensions.h"
 #include "scenarios/config/club_config.h"
 #include "scenarios/drive/schedule_space.h"
 
@@ -51,6 +52,23 @@ GolferConfig readGolferConfig(const YamlMap& root) {
       c.golfer.range_of_motion[j] = {degToRad(v[0]), degToRad(v[1])};
     }
     r->finish();
+  }
+  // Golfer-model extensions (golfer/extensions.h), each switched on by
+  // naming it, its parameters in the golfer catalog's names and ranges;
+  // a parameter not given keeps the catalog's default.
+  if (auto e = root.optionalMap("extensions")) {
+    for (const golfer::ExtensionInfo& info : golfer::extensionCatalog()) {
+      if (!e->has(info.name)) continue;
+      const YamlMap x = e->map(info.name);
+      golfer::GolferExtensions& ext = c.golfer.extensions;
+      golfer::enableExtension(ext, info.name);
+      for (const golfer::ExtensionParameter& p : info.parameters)
+        golfer::setExtensionParameter(
+            ext, info.name, p.name,
+            x.number(p.name, {p.min, p.max}, golfer::extensionParameter(ext, info.name, p.name)));
+      x.finish();
+    }
+    e->finish();
   }
   {
     using Split = golfer::MuscleParams::ShoulderSplit;

@@ -104,6 +104,50 @@ TEST(GolferYaml, RangeOfMotionDegreesReplaceTheNamedJointsOnly) {
   EXPECT_NE(e.find("torso_rotation"), std::string::npos) << e;
 }
 
+// extensions: each named one is switched on, its given parameters set,
+// the others at the golfer catalog's defaults; keys and ranges are the
+// catalog's (golfer/extensions.h).
+TEST(GolferYaml, ExtensionsAreSwitchedOnWithTheirParameters) {
+  const GolferConfig c = readGolferConfig(YamlMap::loadString(
+      "extensions:\n  lumbar: {stiffness_Nm_per_rad: 80, max_torque_Nm: 120}\n  shoulder_girdle: {}\n", "t.yaml"));
+  const golfer::GolferExtensions& e = c.golfer.extensions;
+  const golfer::GolferExtensions defaults;
+  EXPECT_TRUE(e.lumbar.enabled);
+  EXPECT_EQ(e.lumbar.stiffness_Nm_per_rad, 80.0);
+  EXPECT_EQ(e.lumbar.max_torque_Nm, 120.0);
+  EXPECT_EQ(e.lumbar.damping_Nms_per_rad, defaults.lumbar.damping_Nms_per_rad);
+  EXPECT_TRUE(e.shoulder_girdle.enabled);
+  EXPECT_EQ(e.shoulder_girdle.stiffness_N_per_m, defaults.shoulder_girdle.stiffness_N_per_m);
+  EXPECT_FALSE(e.pelvis_range.enabled);
+  // Without the section the golfer is the plain model.
+  EXPECT_FALSE(readGolferConfig(YamlMap::loadString("mass_kg: 73\n", "t.yaml")).golfer.extensions.any());
+}
+
+TEST(GolferYaml, BadExtensionNamesFileLineKeyAndRange) {
+  std::string e = errorOf("mass_kg: 73\nextensions:\n  lumbar:\n    stiffness_Nm_per_rad: 2\n");
+  EXPECT_NE(e.find("test.yaml:4"), std::string::npos) << e;
+  EXPECT_NE(e.find("extensions.lumbar.stiffness_Nm_per_rad"), std::string::npos) << e;
+  EXPECT_NE(e.find("100000"), std::string::npos) << e;   // the catalog's range 5 - 1e5
+  e = errorOf("extensions:\n  lumbar: {max_torque_Nm: 500}\n");
+  EXPECT_NE(e.find("max_torque_Nm"), std::string::npos) << e;
+  EXPECT_NE(e.find("400"), std::string::npos) << e;
+  e = errorOf("extensions:\n  lumbar: {stiffness: 80}\n");   // not a parameter's name (no unit)
+  EXPECT_NE(e.find("stiffness"), std::string::npos) << e;
+  e = errorOf("extensions:\n  spine: {}\n");   // not an extension's name
+  EXPECT_NE(e.find("spine"), std::string::npos) << e;
+  e = errorOf("extensions:\n  pelvis_range: {breakpoint_scale: .nan}\n");
+  EXPECT_NE(e.find("breakpoint_scale"), std::string::npos) << e;
+}
+
+TEST(SwingCommand, BadExtensionExitsWithCode2) {
+  const std::string dir = scratchDir("swing_bad_extension");
+  writeText(dir + "/g.yaml", "extensions:\n  shoulder_girdle:\n    stiffness_N_per_m: 10\n");
+  const auto r = runGolfdrive("swing --golfer " + dir + "/g.yaml --out " + dir);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("g.yaml:3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("stiffness_N_per_m"), std::string::npos) << r.output;
+}
+
 TEST(ScheduleYaml, SequencingAndMissingKeysAreErrors) {
   std::string text = readText(kSource + "/scenarios/schedules/table_4_4.yaml");
   EXPECT_EQ(errorOf(text, true), "");
