@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "../common/command_log.h"
+#include "scenarios/swing_diagnose/swing_diagnose.h"
 
 namespace golfdrive {
 namespace {
@@ -34,7 +35,7 @@ TEST(DiagnoseSwingCli, TheModelsOwnSwingGivesNone) {
   EXPECT_EQ(j["cause"], "none");
   EXPECT_TRUE(j["fully_explained"].get<bool>());
   EXPECT_TRUE(j["parameters"].empty());
-  EXPECT_EQ(j["candidates"].size(), 4u);
+  EXPECT_EQ(j["candidates"].size(), scenarios::swingCandidateCatalog().size());   // the whole catalog
   for (const auto& c : j["candidates"]) EXPECT_FALSE(c["significant"].get<bool>()) << c["name"];
   EXPECT_EQ(j["events"]["how"], "clubhead path");
   // swing.csv holds 9 significant digits: the residuals are round-off.
