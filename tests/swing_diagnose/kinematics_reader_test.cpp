@@ -56,6 +56,35 @@ TEST(KinematicsCsv, SdColumnsAreReadInSi) {
   EXPECT_NEAR(sd[40], units::degToRad(5.0), 1e-12);
 }
 
+// A lumbar model's table: torso_rotation is the torso on the lumbar
+// segment; read as the trunk on the pelvis it adds lumbar_rotation_rad.
+// Without a torso column the lumbar column is listed as not read.
+TEST(KinematicsCsv, ALumbarModelsTorsoIsReadAsTheTrunkOnThePelvis) {
+  std::string csv = "time_s,torso_rotation_rad,lumbar_rotation_rad,x_factor_rad\n";
+  for (int i = 0; i < 12; ++i)
+    csv += std::to_string(0.1 * i) + "," + std::to_string(-0.05 * i) + "," + std::to_string(-0.01 * i) + "," +
+           std::to_string(-0.07 * i) + "\n";
+  const auto k = readKinematicsCsv(parseCsv(csv, "lumbar.csv"));
+  EXPECT_NEAR(k.channel("torso_rotation")->value[10], -0.6, 1e-12);
+  EXPECT_NEAR(k.channel("x_factor")->value[10], -0.7, 1e-12);   // untouched
+  EXPECT_EQ(k.channel("lumbar_rotation"), nullptr);
+  EXPECT_TRUE(k.ignored_columns.empty());
+  std::string alone = "time_s,lumbar_rotation_rad,x_factor_rad\n";
+  for (int i = 0; i < 12; ++i) alone += std::to_string(0.1 * i) + ",0.1,-0.2\n";
+  const auto a = readKinematicsCsv(parseCsv(alone, "alone.csv"));
+  ASSERT_EQ(a.ignored_columns.size(), 1u);
+  EXPECT_EQ(a.ignored_columns[0], "lumbar_rotation_rad");
+  // An empty lumbar cell where the torso has a value: the sum is unknown.
+  std::string gap = "time_s,torso_rotation_rad,lumbar_rotation_rad\n";
+  for (int i = 0; i < 12; ++i) gap += std::to_string(0.1 * i) + ",-0.1," + (i == 3 ? "" : "-0.01") + "\n";
+  try {
+    readKinematicsCsv(parseCsv(gap, "gap.csv"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gap.csv:5: column 'lumbar_rotation_rad'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(KinematicsCsv, EventsFromTheFileTheCommandLineOrTheClubheadSpeed) {
   const auto with = readKinematicsCsv(parseCsv(syntheticCsv(true, false, true), "ev.csv"));
   const SwingEventTimes file = swingEvents(with, std::nullopt);
