@@ -293,9 +293,10 @@ SwingDiagnoseReport diagnoseSwing(const SwingKinematics& measured, const DriveSe
 
   // The catalog, each candidate on the baseline's timings.
   std::vector<const SwingCandidate*> catalog;
-  for (const auto& cand : swingCandidateCatalog())
-    if (o.fit_catalog && o.candidates.empty() || std::find(o.candidates.begin(), o.candidates.end(), cand.name) != o.candidates.end())
-      catalog.push_back(&cand);
+  for (const auto& cand : swingCandidateCatalog()) {
+    const bool named = std::find(o.candidates.begin(), o.candidates.end(), cand.name) != o.candidates.end();
+    if ((o.fit_catalog && o.candidates.empty()) || named) catalog.push_back(&cand);
+  }
   std::vector<ModelSpace> spaces;
   for (std::size_t k = 0; k < catalog.size(); ++k) {
     const SwingCandidate& cand = *catalog[k];

@@ -52,9 +52,11 @@ TEST(SwingStructure, NamesThePlantedJointPhaseSignAndSize) {
   EXPECT_LT(phase(torso, "backswing").rms, 1e-3);
   EXPECT_LT(phase(torso, "early_downswing").rms, 1e-3);
   // x_factor follows the torso; every other joint is untouched.
-  for (const auto& c : s.channels)
-    if (c.name != "torso_rotation" && c.name != "x_factor" && c.name != "thorax_rotation_global")
+  for (const auto& c : s.channels) {
+    if (c.name != "torso_rotation" && c.name != "x_factor" && c.name != "thorax_rotation_global") {
       EXPECT_LT(c.swing.rms, 1e-3) << c.name;
+    }
+  }
   EXPECT_EQ(r.cause, "none");
 }
 
