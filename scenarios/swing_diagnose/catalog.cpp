@@ -58,24 +58,24 @@ const std::vector<SwingCandidate>& catalog() {
        [](const double* v, golfer::GolferParams& g) {
          scalePassive(g.muscles.passive[golfer::kTorsoRotation], v[0]);
        },
-       {}},
+       {}, {}},
       {"pelvis_passive",
        "pelvis rotation's passive torque (Table 3.2's trunk curve) scaled: stiffer or looser hips",
        {{"pelvis_passive_scale", 1.0, 0.25, 4.0, 1e-3}},
        [](const double* v, golfer::GolferParams& g) {
          scalePassive(g.muscles.passive[golfer::kPelvisRotation], v[0]);
        },
-       {}},
+       {}, {}},
       {"torso_strength",
        "torso rotation generator's isometric torque (Table 3.1: 200 N·m) scaled",
        {{"torso_torque_scale", 1.0, 0.5, 1.6, 1e-3}},
        [](const double* v, golfer::GolferParams& g) { g.muscles.torso_torque_Nm *= v[0]; },
-       {}},
+       {}, {}},
       {"wrist_strength",
        "wrist generators' isometric torque (Table 3.1: 90 N·m) scaled",
        {{"wrist_torque_scale", 1.0, 0.5, 1.6, 1e-3}},
        [](const double* v, golfer::GolferParams& g) { g.muscles.wrist_torque_Nm *= v[0]; },
-       {}},
+       {}, {}},
       // A locked lumbar joint is the plain model whatever its generator, so
       // the fit starts at the golfer catalog's defaults (200 N·m/rad, 100
       // N·m), where both parameters act: at the locked baseline the
@@ -98,7 +98,7 @@ const std::vector<SwingCandidate>& catalog() {
        [](const double* v, golfer::GolferParams& g) {
          setExtension(g, "pelvis_range", {{"breakpoint_scale", v[0]}, {"stiffness_scale", v[1]}});
        },
-       {"pelvis_passive"}},
+       {"pelvis_passive"}, {}},
       // Compliance, 1/k: the girdles' protraction under the arms' pull is
       // linear in it from the locked joint (1e6 N/m, 1 mm/kN) on; the
       // damping stays at the catalog's 100 N·s/m.
@@ -109,7 +109,7 @@ const std::vector<SwingCandidate>& catalog() {
        [](const double* v, golfer::GolferParams& g) {
          setExtension(g, "shoulder_girdle", {{"stiffness_N_per_m", 1e6 / v[0]}});
        },
-       {}},
+       {}, {}},
   };
   return list;
 }

@@ -177,7 +177,9 @@ TEST(SwingHiddenEffect, PlainModelWithNoiseGivesNone) {
     for (const auto& [key, v] : c.parameters) {
       const double sd = c.uncertainty.at(key);
       std::printf("%s %s = %.4g +- %.3g\n", c.name.c_str(), key.c_str(), v, sd);
-      if (key.find("_scale") != std::string::npos) EXPECT_LE(std::fabs(v - 1.0), std::max(0.1, 3.0 * sd)) << key;
+      if (key.find("_scale") != std::string::npos) {
+        EXPECT_LE(std::fabs(v - 1.0), std::max(0.1, 3.0 * sd)) << key;
+      }
     }
   }
   auto fitted = [&](const std::string& candidate, const std::string& key) {
