@@ -108,7 +108,7 @@ struct DriveResult {
     double max_toe_down_m = 0.0, max_toe_down_time_s = 0.0;
     double max_toe_up_m = 0.0, max_toe_up_time_s = 0.0;
     double max_twist_rad = 0.0, max_twist_time_s = 0.0;  ///< largest |twist|
-    double left_range_at_s = -1.0;  ///< first step outside the valid range (< 0: never)
+    double left_range_at_s = -1.0;  ///< first step or sample outside the valid range (< 0: never)
   } shaft_extremes;
   double simulated_time_s = 0.0;     ///< where the swing ended
   double wall_s = 0.0;

@@ -62,10 +62,12 @@ public:
   /// The largest tip slope, deflection and range fraction seen, and
   /// whether both stayed in range.
   const shaft::ShaftRange& worstRange() const { return m_worst; }
-  /// The extremes of the samples, and the first step out of range.
+  /// The extremes of the samples, and the first step or sample out of range.
   DriveResult::ShaftExtremes extremes() const;
 
 private:
+  void record(const shaft::ShaftRange& r, double time_s);
+
   const golfer::GolferSystem& m_golfer;
   shaft::ClubGeometry m_geometry;
   SimTK::Vec3 m_p_HTip;

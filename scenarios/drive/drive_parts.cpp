@@ -58,21 +58,28 @@ void applyImpulseToHead(const golfer::GolferSystem& g, SimTK::State& s,
 ShaftSampler::ShaftSampler(const golfer::GolferSystem& g, const impact::Clubhead& head)
     : m_golfer(g), m_geometry(g.clubModel().geometry()), m_p_HTip(shaft::toSimTK(head.p_HShaftTip_InH)) {}
 
-void ShaftSampler::observeStep(const SimTK::State& s) {
-  const shaft::ShaftRange r = shaft::shaftRange(m_golfer.club(), s);
+// Steps and samples both count: an interpolated sample may see what the
+// steps on either side of it did not, and the flag, the worst figures and
+// the first time out of range must agree.
+void ShaftSampler::record(const shaft::ShaftRange& r, double time_s) {
   m_worst.tip_deflection_m = std::max(m_worst.tip_deflection_m, r.tip_deflection_m);
   m_worst.bending_slope_rad = std::max(m_worst.bending_slope_rad, r.bending_slope_rad);
   m_worst.fraction_of_range = std::max(m_worst.fraction_of_range, r.fraction_of_range);
-  if (!r.within_valid_range && m_left_range_at_s < 0.0) m_left_range_at_s = s.getTime();
+  if (!r.within_valid_range && (m_left_range_at_s < 0.0 || time_s < m_left_range_at_s))
+    m_left_range_at_s = time_s;
   m_worst.within_valid_range = m_worst.within_valid_range && r.within_valid_range;
+}
+
+void ShaftSampler::observeStep(const SimTK::State& s) {
+  record(shaft::shaftRange(m_golfer.club(), s), s.getTime());
 }
 
 void ShaftSampler::sample(const SimTK::State& s) {
   m_samples.push_back(shaft::shaftDeflection(m_golfer.club(), m_geometry, m_p_HTip, s));
   m_sample_times_s.push_back(s.getTime());
-  const bool in_range = shaft::shaftRange(m_golfer.club(), s).within_valid_range;
-  m_in_range.push_back(in_range);
-  m_worst.within_valid_range = m_worst.within_valid_range && in_range;
+  const shaft::ShaftRange r = shaft::shaftRange(m_golfer.club(), s);
+  m_in_range.push_back(r.within_valid_range);
+  record(r, s.getTime());
 }
 
 void swingTableInGolfUnits(golfer::SwingResult& swing) {
